@@ -17,7 +17,7 @@ from suspctl.evaluation.frequency import band_norm, hinf_norm
 from suspctl.synthesis.lmi.complex_lmi import real_form
 from suspctl.synthesis.lmi.finite_frequency import (EntireFrequencySlackHinfSpec,
                                                     FiniteFrequencyHinfSpec, band_kyp,
-                                                    entire_kyp)
+                                                    entire_kyp, state_feedback_terms)
 from suspctl.synthesis.lmi.problem_data import design_data
 from suspctl.synthesis.lmi.program import LmiProgram
 from suspctl.vehicles.quarter_car import QuarterCarSpec
@@ -116,10 +116,10 @@ def test_each_frequency_inequality_alone_is_exact_for_a_given_gain(plant, lmi, n
     v["Kb"] = d.scaled_gain(np.array([K_E])) @ v["F"]
     prog = LmiProgram()
     if lmi == "band":
-        prog.negative("band", real_form(band_kyp(d, v, BAND, cp.bmat)))
+        prog.negative("band", real_form(band_kyp(state_feedback_terms(d, v), v, BAND, cp.bmat)))
         prog.positive("Q", real_form(v["Q"]))
     else:
-        prog.negative("entire", entire_kyp(d, v, cp.bmat))
+        prog.negative("entire", entire_kyp(state_feedback_terms(d, v), v, cp.bmat))
         prog.positive("P2", v["P2"])
     outcome = prog.solve(v["g"])
     assert outcome.status == "optimal"

@@ -48,8 +48,19 @@ class LmiDesignSpec(ControllerSpec):
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
         raise NotImplementedError
 
+    def design_data(self, plant: LinearPlant, limits: Limits, scale: bool) -> DesignData:
+        """What the inequalities read from the plant (output feedback adds its sensors)."""
+        return design_data(plant, limits, scale)
+
+    def law(self, d: DesignData, values: dict) -> LinearController:
+        """The designed controller in the original coordinates; by default the static gain
+        ``fixed_gain`` or the scaled ``values["K"]``."""
+        fixed = getattr(self, "fixed_gain", None)
+        K = d.gain(values["K"]) if fixed is None else np.atleast_2d(np.asarray(fixed, float))
+        return LinearController.static(K)
+
     def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
-        d = design_data(plant, limits, self.scale)
+        d = self.design_data(plant, limits, self.scale)
         info, values = self.solve(d)
         outcome = info.pop("outcome")
         lmi = {"solver": outcome.solver, "solve_time": outcome.solve_time,
@@ -60,12 +71,12 @@ class LmiDesignSpec(ControllerSpec):
         if outcome.status != "optimal":
             return {**artifact, "status": outcome.status, "gamma": None, "gain": None,
                     "matrices": None}
-        fixed = getattr(self, "fixed_gain", None)
-        K = d.gain(values["K"]) if fixed is None else np.atleast_2d(np.asarray(fixed, float))
-        raw = design_data(plant, limits, scale=False)
+        law = self.law(d, values)
+        raw = self.design_data(plant, limits, scale=False)
         blocks = self.original_blocks(raw, d, values)
         lmi["margins"] = lmi_margins(blocks)
         lmi["holds"] = bool(all(v < 0 for v in lmi["margins"].values()))
-        status = "certified" if fixed is not None else "optimal"
-        return {**artifact, "status": status, "gamma": float(np.sqrt(values["g"])), "gain": K,
-                "matrices": LinearController.static(K).matrices()}
+        status = "certified" if getattr(self, "fixed_gain", None) is not None else "optimal"
+        static = law.n_states == 0
+        return {**artifact, "status": status, "gamma": float(np.sqrt(values["g"])),
+                "gain": law.Dc if static else None, "matrices": law.matrices()}

@@ -69,22 +69,29 @@ which (γ² is then within that relative distance of the optimum).
 
 With a gain given (``fixed_gain``), K̄ = K F̄ makes the inequalities linear in the other
 variables: their minimum is the smallest γ that K certifies by the same theorem.
+
+Every inequality reads the closed loop only through the terms (Ā F̄, B1, C̄ F̄, K F̄, C2 F̄,
+F̄) of :class:`SlackTerms`. Sect. 3.2's dynamic output feedback (output_feedback.py) is the
+same theorem with those terms taken under the congruence of the linearising change of
+variables: only ``terms`` and the variables differ.
 """
 
 from __future__ import annotations
 
-from typing import Literal
+from dataclasses import dataclass
+from typing import Any, Literal
 
 import cvxpy as cp
 import numpy as np
 from pydantic import Field, model_validator
 
 from suspctl.config.base import Positive, Section
+from suspctl.controllers.linear import LinearController
 from suspctl.errors import SynthesisFailed
 from suspctl.synthesis.lmi.complex_lmi import real_form
 from suspctl.synthesis.lmi.design import LmiDesignSpec
 from suspctl.synthesis.lmi.problem_data import DesignData
-from suspctl.synthesis.lmi.program import LmiProgram
+from suspctl.synthesis.lmi.program import solve_blocks
 
 _GAIN = "Kb"
 """K̄ (m×n); the other matrix variables are n×n, the scalars are g and the constants."""
@@ -95,7 +102,7 @@ def _ct(X):
     return X.H if isinstance(X, cp.Expression) else np.conj(X).T
 
 
-def _hermitian(upper: dict, sizes: list[int], bmat):
+def hermitian(upper: dict, sizes: list[int], bmat):
     """The Hermitian block matrix with the given blocks on and above the diagonal."""
     k = len(sizes)
     rows = [[np.zeros((sizes[i], sizes[j])) for j in range(k)] for i in range(k)]
@@ -106,47 +113,66 @@ def _hermitian(upper: dict, sizes: list[int], bmat):
     return bmat(rows)
 
 
-def _closed(d: DesignData, v: dict):
-    """(A F̄ + B K̄, C1 F̄ + D1 K̄) = (Ā F̄, C̄ F̄)."""
-    return d.A @ v["F"] + d.B @ v[_GAIN], d.C1 @ v["F"] + d.D1 @ v[_GAIN]
+@dataclass(frozen=True)
+class SlackTerms:
+    """The closed loop ẋ = Ā x + B1 w, z1 = C̄ x, u = K x, z2 = C2 x as it enters the
+    dilated inequalities with the slack F̄ (cvxpy expressions or numpy arrays)."""
+
+    AF: Any
+    """Ā F̄."""
+    Bw: Any
+    """B1."""
+    CF: Any
+    """C̄ F̄ (z1)."""
+    UF: Any
+    """K F̄ (= K̄: the force)."""
+    C2F: Any
+    """C2 F̄ (the constrained outputs, one row each)."""
+    F: Any
+    """F̄."""
 
 
-def dilated(d: DesignData, v: dict, P, bmat, weight=None, shift: float = 0.0):
+def state_feedback_terms(d: DesignData, v: dict) -> SlackTerms:
+    """u = K x with K̄ = K F̄: Ā F̄ = A F̄ + B K̄ and C̄ F̄ = C1 F̄ + D1 K̄."""
+    F, Kb = v["F"], v[_GAIN]
+    return SlackTerms(d.A @ F + d.B @ Kb, d.Bw, d.C1 @ F + d.D1 @ Kb, Kb, d.C2 @ F, F)
+
+
+def dilated(t: SlackTerms, P, bmat, weight=None, shift: float = 0.0):
     """D(P, weight) of (3.28); without the B1 column when ``weight`` is None, and with
     A − shift·I in place of A (see the module docstring)."""
-    n = d.A.shape[0]
-    F = v["F"]
-    AF = _closed(d, v)[0] - shift * F
+    n = t.F.shape[0]
+    F = t.F
+    AF = t.AF - shift * F
     sizes, upper = [n, n, n], {(0, 0): -(F + F.T), (0, 1): AF + P, (0, 2): F,
                                (1, 1): -P, (2, 2): -P}
     if weight is not None:
-        m = d.Bw.shape[1]
+        m = t.Bw.shape[1]
         sizes.append(m)
-        upper[(0, 3)], upper[(3, 3)] = d.Bw, -weight * np.eye(m)
-    return _hermitian(upper, sizes, bmat)
+        upper[(0, 3)], upper[(3, 3)] = t.Bw, -weight * np.eye(m)
+    return hermitian(upper, sizes, bmat)
 
 
-def band_kyp(d: DesignData, v: dict, band_hz, bmat):
-    """(3.29) as a complex Hermitian matrix."""
-    n, m, p = d.A.shape[0], d.Bw.shape[1], d.C1.shape[0]
+def band_kyp(t: SlackTerms, v: dict, band_hz, bmat):
+    """(3.29) as a complex Hermitian matrix, with P, Q and g = γ² from ``v``."""
+    n, m, p = t.F.shape[0], t.Bw.shape[1], t.CF.shape[0]
     w1, w2 = 2 * np.pi * band_hz[0], 2 * np.pi * band_hz[1]
-    F, P, Q = v["F"], v["P"], v["Q"]
-    AF, CF = _closed(d, v)
-    return _hermitian({
-        (0, 0): -Q, (0, 1): P + 1j * (w1 + w2) / 2 * Q - F.T,
-        (1, 1): -w1 * w2 * Q + AF + AF.T, (1, 2): d.Bw, (1, 3): CF.T,
+    P, Q = v["P"], v["Q"]
+    return hermitian({
+        (0, 0): -Q, (0, 1): P + 1j * (w1 + w2) / 2 * Q - t.F.T,
+        (1, 1): -w1 * w2 * Q + t.AF + t.AF.T, (1, 2): t.Bw, (1, 3): t.CF.T,
         (2, 2): -v["g"] * np.eye(m), (3, 3): -np.eye(p),
     }, [n, n, m, p], bmat)
 
 
-def entire_kyp(d: DesignData, v: dict, bmat):
-    """The entire-frequency bounded-real inequality with the slack F̄ and multiplier α."""
-    n, m, p = d.A.shape[0], d.Bw.shape[1], d.C1.shape[0]
-    F, a = v["F"], v["alpha"]
-    AF, CF = _closed(d, v)
-    return _hermitian({
-        (0, 0): -a * (F + F.T), (0, 1): a * AF - F.T + v["P2"], (0, 2): a * d.Bw,
-        (1, 1): AF + AF.T, (1, 2): d.Bw, (1, 3): CF.T,
+def entire_kyp(t: SlackTerms, v: dict, bmat):
+    """The entire-frequency bounded-real inequality with the slack F̄ and multiplier α
+    (P2, α and g from ``v``)."""
+    n, m, p = t.F.shape[0], t.Bw.shape[1], t.CF.shape[0]
+    F, a = t.F, v["alpha"]
+    return hermitian({
+        (0, 0): -a * (F + F.T), (0, 1): a * t.AF - F.T + v["P2"], (0, 2): a * t.Bw,
+        (1, 1): t.AF + t.AF.T, (1, 2): t.Bw, (1, 3): t.CF.T,
         (2, 2): -v["g"] * np.eye(m), (3, 3): -np.eye(p),
     }, [n, n, m, p], bmat)
 
@@ -167,18 +193,30 @@ class PoleRegion(Section):
 
 
 class SlackHinfDesign(LmiDesignSpec):
-    """What both designs share: (3.28), (3.30)–(3.31), the pole region, a fixed gain."""
+    """What the designs of Theorem 3.5 share, whatever the feedback: (3.28), (3.30)–(3.31)
+    and the pole region, written on the :class:`SlackTerms` of ``terms``."""
 
     rho: Positive = 0.9
     """ρ, the bound of the reachable set xᵀP1x ≤ ρ (Table 3.1: 0.9)."""
     eta: Positive = 1e4
     """η of (3.28), V̇ ≤ η wᵀw (Table 3.1: 10000)."""
-    fixed_gain: list[float] | None = Field(default=None, min_length=1)
-    """Certify this K instead of designing one (the smallest γ it certifies)."""
+    force_constraint: bool = True
+    """Constrain |u| < umax by (3.30) (Sect. 3.2 constrains only stroke and tire)."""
     pole_region: PoleRegion | None = None
     """Also place the closed-loop poles in this region (the practical variant)."""
 
-    def performance(self, d: DesignData, v: dict, bmat) -> dict:
+    def terms(self, d: DesignData, v: dict) -> SlackTerms:
+        raise NotImplementedError
+
+    def structure_variables(self, d: DesignData) -> dict:
+        """The feedback's own variables (F̄ and K̄ for state feedback)."""
+        raise NotImplementedError
+
+    def loop_order(self, d: DesignData) -> int:
+        """The order of the closed loop, the size of P̄1, P̄, Q̄."""
+        return d.A.shape[0]
+
+    def performance(self, t: SlackTerms, v: dict, bmat) -> dict:
         """The inequalities that bound γ (each must be < 0)."""
         raise NotImplementedError
 
@@ -188,23 +226,26 @@ class SlackHinfDesign(LmiDesignSpec):
     def blocks(self, d: DesignData, v: dict, bmat) -> dict:
         """Every inequality's matrix (each must be < 0); ``bmat`` is cp.bmat for the solve
         and np.block for the check in the original coordinates."""
-        out = {"reachable_set_3_28": dilated(d, v, v["P1"], bmat, weight=self.eta),
-               **self.performance(d, v, bmat)}
+        return self.inequalities(self.terms(d, v), v, d.umax, bmat)
+
+    def inequalities(self, t: SlackTerms, v: dict, umax: float, bmat) -> dict:
+        out = {"reachable_set_3_28": dilated(t, v["P1"], bmat, weight=self.eta),
+               **self.performance(t, v, bmat)}
         r = np.sqrt(self.rho)
-        Kb, P1 = v[_GAIN], v["P1"]
-        out["constraint_u_3_30"] = bmat([[-np.eye(Kb.shape[0]), r * Kb],
-                                         [r * Kb.T, -d.umax**2 * P1]])
-        for i, row in enumerate(d.C2):
-            cF = row[None, :] @ v["F"]
+        P1 = v["P1"]
+        if self.force_constraint:
+            out["constraint_u_3_30"] = bmat([[-np.eye(t.UF.shape[0]), r * t.UF],
+                                             [r * t.UF.T, -umax**2 * P1]])
+        for i in range(t.C2F.shape[0]):
+            cF = t.C2F[i:i + 1, :]
             out[f"constraint_z2_{i + 1}_3_31"] = bmat([[-np.eye(1), r * cF], [r * cF.T, -P1]])
         out["P1_positive"] = -P1
         region = self.pole_region
         if region is not None and region.max_real is not None:
-            out["pole_max_real"] = dilated(d, v, v["P3"], bmat, shift=region.max_real)
+            out["pole_max_real"] = dilated(t, v["P3"], bmat, shift=region.max_real)
         if region is not None and region.radius is not None:
-            AF = _closed(d, v)[0]
-            out["pole_radius"] = bmat([[-region.radius * v["P4"], AF],
-                                       [AF.T, region.radius * (v["P4"] - v["F"] - v["F"].T)]])
+            out["pole_radius"] = bmat([[-region.radius * v["P4"], t.AF],
+                                       [t.AF.T, region.radius * (v["P4"] - t.F - t.F.T)]])
         return out
 
     def solve(self, d: DesignData) -> tuple[dict, dict]:
@@ -212,34 +253,47 @@ class SlackHinfDesign(LmiDesignSpec):
 
     def solve_with(self, d: DesignData, constants: dict) -> tuple[dict, dict]:
         """One solve, with ``constants`` (e.g. α) among the variables."""
-        n, m_u = d.A.shape[0], d.B.shape[1]
-        v = {"F": cp.Variable((n, n)), "P1": cp.Variable((n, n), symmetric=True),
-             "g": cp.Variable(nonneg=True), **self.performance_variables(n)}
+        n = self.loop_order(d)
+        v = {"P1": cp.Variable((n, n), symmetric=True), "g": cp.Variable(nonneg=True),
+             **self.performance_variables(n), **self.structure_variables(d)}
         region = self.pole_region
         if region is not None and region.max_real is not None:
             v["P3"] = cp.Variable((n, n), symmetric=True)
         if region is not None and region.radius is not None:
             v["P4"] = cp.Variable((n, n), symmetric=True)
-        v[_GAIN] = (self.scaled_fixed_gain(d) @ v["F"] if self.fixed_gain is not None
-                    else cp.Variable((m_u, n)))
-        prog = LmiProgram()
-        for name, M in self.blocks(d, {**v, **constants}, cp.bmat).items():
-            prog.negative(name, M)
-        outcome = prog.solve(v["g"], self.solver_name)
-        if outcome.status != "optimal":
-            return {"outcome": outcome}, {}
-        values = {k: np.asarray(x.value) for k, x in v.items()}
-        values["g"] = float(values["g"])
-        values[_GAIN] = values[_GAIN].reshape(m_u, n)
-        values["K"] = values[_GAIN] @ np.linalg.inv(values["F"])
-        return {"outcome": outcome}, {**values, **constants}
+        outcome, values = solve_blocks(self.blocks(d, {**v, **constants}, cp.bmat), v,
+                                       self.solver_name)
+        return {"outcome": outcome}, ({**values, **constants} if values else {})
+
+
+class StateFeedbackSlack(SlackHinfDesign):
+    """u = K x (Sect. 3.1): the variables F̄ and K̄ = K F̄, or K given."""
+
+    fixed_gain: list[float] | None = Field(default=None, min_length=1)
+    """Certify this K instead of designing one (the smallest γ it certifies)."""
+
+    def terms(self, d: DesignData, v: dict) -> SlackTerms:
+        return state_feedback_terms(d, v)
+
+    def structure_variables(self, d: DesignData) -> dict:
+        n, m_u = d.A.shape[0], d.B.shape[1]
+        F = cp.Variable((n, n))
+        Kb = self.scaled_fixed_gain(d) @ F if self.fixed_gain is not None else cp.Variable((m_u, n))
+        return {"F": F, _GAIN: Kb}
+
+    def law(self, d: DesignData, values: dict) -> LinearController:
+        if self.fixed_gain is not None:
+            return super().law(d, values)
+        Kb = values[_GAIN].reshape(d.B.shape[1], -1)
+        return LinearController.static(d.gain(Kb @ np.linalg.inv(values["F"])))
 
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
         """The same inequalities in the original coordinates. With x = Tx x̃ and u = su ũ,
         each n×n variable is X = Tx X̃ Txᵀ and K̄ = su K̃̄ Txᵀ (each inequality is then the
         scaled one under a congruence diag(Tx, …, I), or diag(1, su Tx) for (3.30))."""
-        v = {k: (d.su * x @ d.Tx.T if k == _GAIN else d.Tx @ x @ d.Tx.T)
-             for k, x in values.items() if k != "K" and np.ndim(x) == 2}
+        v = {k: (d.su * x.reshape(d.B.shape[1], -1) @ d.Tx.T if k == _GAIN
+                 else d.Tx @ x @ d.Tx.T)
+             for k, x in values.items() if np.ndim(x) == 2 or k == _GAIN}
         scalars = {k: x for k, x in values.items() if np.ndim(x) == 0}
         return self.blocks(raw, {**v, **scalars}, np.block)
 
@@ -251,16 +305,14 @@ class SlackHinfDesign(LmiDesignSpec):
         return d.scaled_gain(K)
 
 
-class FiniteFrequencyHinfSpec(SlackHinfDesign):
-    """Theorem 3.5: minimise γ, σ̄(G(jω)) < γ for 2π·band_hz[0] ≤ ω ≤ 2π·band_hz[1]."""
+class BandPerformance(Section):
+    """Theorem 3.5's performance: σ̄(G(jω)) < γ for 2π·band_hz[0] ≤ ω ≤ 2π·band_hz[1]."""
 
-    type: Literal["finite_frequency_hinf"]
-    label: str = "Finite-frequency H∞"
     band_hz: list[Positive] = [4.0, 8.0]
     """The band [f1, f2] (Hz) of (3.29): ϖ1 = 2πf1, ϖ2 = 2πf2 (Table 3.1: 4 and 8 Hz)."""
 
     @model_validator(mode="after")
-    def _interval(self) -> "FiniteFrequencyHinfSpec":
+    def _interval(self) -> "BandPerformance":
         if len(self.band_hz) != 2 or self.band_hz[0] >= self.band_hz[1]:
             raise ValueError("band_hz must be [low, high] with low < high")
         return self
@@ -269,8 +321,8 @@ class FiniteFrequencyHinfSpec(SlackHinfDesign):
         return {"P": cp.Variable((n, n), hermitian=True),
                 "Q": cp.Variable((n, n), hermitian=True)}
 
-    def performance(self, d: DesignData, v: dict, bmat) -> dict:
-        return {"band_kyp_3_29": real_form(band_kyp(d, v, self.band_hz, bmat)),
+    def performance(self, t: SlackTerms, v: dict, bmat) -> dict:
+        return {"band_kyp_3_29": real_form(band_kyp(t, v, self.band_hz, bmat)),
                 "Q_positive": -real_form(v["Q"])}
 
     def solve(self, d: DesignData) -> tuple[dict, dict]:
@@ -280,12 +332,18 @@ class FiniteFrequencyHinfSpec(SlackHinfDesign):
                 "header": ["f1 (Hz)", "f2 (Hz)"], "rows": [list(self.band_hz)]}
         return {**info, "tables": [band]}, values
 
-
     def guaranteed_norm(self) -> dict:
         return {"gamma_norm": "band", "band_hz": list(self.band_hz)}
 
 
-class EntireFrequencySlackHinfSpec(SlackHinfDesign):
+class FiniteFrequencyHinfSpec(BandPerformance, StateFeedbackSlack):
+    """Theorem 3.5: minimise γ, σ̄(G(jω)) < γ on the band, by state feedback."""
+
+    type: Literal["finite_frequency_hinf"]
+    label: str = "Finite-frequency H∞"
+
+
+class EntireFrequencySlackHinfSpec(StateFeedbackSlack):
     """The same design with the bounded-real inequality over all ω (Controller II)."""
 
     type: Literal["entire_frequency_slack_hinf"]
@@ -297,8 +355,8 @@ class EntireFrequencySlackHinfSpec(SlackHinfDesign):
     def performance_variables(self, n: int) -> dict:
         return {"P2": cp.Variable((n, n), symmetric=True)}
 
-    def performance(self, d: DesignData, v: dict, bmat) -> dict:
-        return {"bounded_real": entire_kyp(d, v, bmat), "P2_positive": -v["P2"]}
+    def performance(self, t: SlackTerms, v: dict, bmat) -> dict:
+        return {"bounded_real": entire_kyp(t, v, bmat), "P2_positive": -v["P2"]}
 
     def solve(self, d: DesignData) -> tuple[dict, dict]:
         rows, best = [], None

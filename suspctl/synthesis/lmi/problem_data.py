@@ -2,7 +2,8 @@
 
 The performance output z1 = C1 x + D1 u (body acceleration), the constrained outputs
 z2 = C2 x (each row a limited stroke or tire signal divided by its limit, so |z2_i| ≤ 1
-is the constraint (2.10)), the force limit umax, and the disturbance input Bw.
+is the constraint (2.10)), the force limit umax, the disturbance input Bw, and for an
+output feedback the measured outputs y = Cy x (Sect. 3.2, (3.35)).
 
 Scaling (x = Tx·x̃, u = su·ũ, w and z1 unscaled, so every H∞ bound γ is unchanged): the
 state is scaled by the limits of the signals that measure it and the force by umax. The
@@ -35,6 +36,8 @@ class DesignData:
     umax: float
     Tx: np.ndarray
     su: float
+    Cy: np.ndarray | None = None
+    """y = Cy x, the sensors of an output feedback (y unscaled); None for state feedback."""
 
     def gain(self, K_scaled: np.ndarray) -> np.ndarray:
         """K in the original coordinates."""
@@ -44,7 +47,8 @@ class DesignData:
         return K @ self.Tx / self.su
 
 
-def design_data(plant: LinearPlant, limits: Limits, scale: bool = True) -> DesignData:
+def design_data(plant: LinearPlant, limits: Limits, scale: bool = True,
+                Cy: np.ndarray | None = None) -> DesignData:
     perf = plant.output(plant.performance)
     if np.any(perf.F):
         raise SynthesisFailed("the performance output has a direct feedthrough from w")
@@ -65,7 +69,7 @@ def design_data(plant: LinearPlant, limits: Limits, scale: bool = True) -> Desig
     else:
         Tx, su = np.eye(n), 1.0
     raw = DesignData(A=plant.A, B=plant.B, Bw=plant.E, C1=perf.C, D1=perf.D, C2=C2,
-                     umax=umax, Tx=np.eye(n), su=1.0)
+                     umax=umax, Tx=np.eye(n), su=1.0, Cy=Cy)
     return in_coordinates(raw, Tx, su)
 
 
@@ -74,4 +78,4 @@ def in_coordinates(raw: DesignData, Tx: np.ndarray, su: float, w_scale: float = 
     Ti = np.linalg.inv(Tx)
     return DesignData(A=Ti @ raw.A @ Tx, B=Ti @ raw.B * su, Bw=Ti @ raw.Bw * w_scale,
                       C1=raw.C1 @ Tx, D1=raw.D1 * su, C2=raw.C2 @ Tx, umax=raw.umax / su,
-                      Tx=Tx, su=su)
+                      Tx=Tx, su=su, Cy=None if raw.Cy is None else raw.Cy @ Tx)

@@ -21,10 +21,13 @@ import cvxpy as cp
 import numpy as np
 
 EPS = 1e-9
-BACKOFFS = (1e-4, 1e-3, 1e-2, 3e-2, 1e-1)
+BACKOFFS = (1e-4, 1e-3, 1e-2, 3e-2) + tuple(round(0.1 * 1.25**k, 4) for k in range(16))
 """Relative relaxations of γ² tried in turn for the centring phase: an optimum on several
 cone boundaries at once (the finite-frequency and delay designs) may need more than the
-first; the message then says which one was used (γ² within it of the optimum)."""
+first; the message then says which one was used (γ² within it of the optimum). The large
+ones (0.1 to 2.8, ×1.25 apart) serve optima at infinity (the finite-frequency output feedback of Sect. 3.2, whose
+variables grow without bound towards the infimum): phase 1 then stops inaccurate, below
+what any strictly feasible point attains, and γ is what the centred point certifies."""
 OPTIMAL_INACCURATE = cp.OPTIMAL_INACCURATE
 
 
@@ -117,3 +120,17 @@ class LmiProgram:
             eig = np.linalg.eigvalsh(sym(value))
             out[name] = float(eig[-1] if sign < 0 else -eig[0])
         return out
+
+
+def solve_blocks(blocks: dict, variables: dict, solver: str) -> tuple[Outcome, dict]:
+    """Minimise g = ``variables["g"]`` (γ²) subject to every block < 0: the outcome and the
+    variables' values (g a float), or no values if the solve was not optimal."""
+    prog = LmiProgram()
+    for name, M in blocks.items():
+        prog.negative(name, M)
+    outcome = prog.solve(variables["g"], solver)
+    if outcome.status != "optimal":
+        return outcome, {}
+    values = {k: np.asarray(x.value) for k, x in variables.items()}
+    values["g"] = float(values["g"])
+    return outcome, values
