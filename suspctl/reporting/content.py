@@ -65,8 +65,11 @@ def _design_rows(controllers: dict) -> list[list[str]]:
     for name, c in controllers.items():
         cert = c["certificate"]
         gain = c.get("gain")
+        sensors = c.get("design", {}).get("sensors")
         gain_text = "—" if gain is None else "[" + ", ".join(
             fmt(g, 5) for g in (gain[0] if hasattr(gain[0], "__len__") else gain)) + "]"
+        if gain is None and sensors is not None:
+            gain_text = f"dynamic, y = ({', '.join(sensors['measured'])})"
         rows.append([
             c["label"], c["type"], c["status"], fmt(c.get("gamma")), gain_text,
             fmt(cert.get("stable")), fmt(cert.get("max_real_part")),
