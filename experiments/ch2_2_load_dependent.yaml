@@ -86,6 +86,102 @@ controllers:
         - [58.1277, -0.6991, -243.2434, -263.5746]
 report:
   figure_controllers: [passive, ld_32, ld_64, cg_32, cg_64]
+  plots:
+    - name: h2_vs_load
+      title: "‖T1‖2 of w → z̈s versus the load λ"
+      caption: >
+        Computed for the closed loop with K(ms) of (2.104) at each λ, independently of the
+        LMI (Gramian of the closed loop, w the design's white road velocity), each design
+        over its own range [−λ̄, λ̄]; the LMI guarantees ‖T1‖2 < γ1 (Table 2.3).
+        Solid: load-dependent; dashed: constant gain.
+      x_label: "load λ (kg), ms = 320 + λ"
+      y_label: "‖T1‖2 (m/s²)"
+      series:
+        - per_controller: [ld_32, ld_64, ld_96, ld_128, ld_144]
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.h2
+        - per_controller: [cg_32, cg_64, cg_96, cg_128, cg_144]
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.h2
+    - name: peak_ratios_vs_load
+      title: "‖Tl‖G / limit versus the load λ (λ̄ = 64)"
+      caption: >
+        The generalised-H2 norms of w → x1, x2, u divided by their limits x1max = 0.08 m,
+        x2max = (ms + mu)g/kt at each ms, umax = 1000 N, computed for the closed loop at
+        each λ, independently of the LMI; the LMI guarantees each below 1 (dashed).
+        Solid: stroke; dashed: tire deflection; dotted: force.
+      x_label: "load λ (kg), ms = 320 + λ"
+      y_label: "‖Tl‖G / limit"
+      y_lines: [1]
+      series:
+        - label: "{label}: stroke"
+          per_controller: [ld_64, cg_64]
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.peak_ratio.stroke
+        - label: "{label}: tire deflection"
+          per_controller: [ld_64, cg_64]
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.peak_ratio.tire_deflection
+        - label: "{label}: force"
+          per_controller: [ld_64, cg_64]
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.peak_ratio.force
+    - name: gain_1
+      title: "Gain K1(ms) on x1 = zs − zu versus the load λ (λ̄ = 64)"
+      caption: &gain_caption >
+        The entry of K(ms) = (Σ αi K̄i)(Σ αi P̄i)⁻¹ of (2.104), the gain the closed loop
+        runs at each λ (the constant-gain design's is the same at every load; book_64:
+        K(ms) from the book's printed P̄i, K̄i).
+      x_label: "load λ (kg), ms = 320 + λ"
+      y_label: "K1 (N/m)"
+      series:
+        - per_controller: &gain_controllers [ld_64, cg_64, book_64]
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.gain.*.0.0
+    - name: gain_2
+      title: "Gain K2(ms) on x2 = zu − zr versus the load λ (λ̄ = 64)"
+      caption: *gain_caption
+      x_label: "load λ (kg), ms = 320 + λ"
+      y_label: "K2 (N/m)"
+      series:
+        - per_controller: *gain_controllers
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.gain.*.0.1
+    - name: gain_3
+      title: "Gain K3(ms) on x3 = żs versus the load λ (λ̄ = 64)"
+      caption: *gain_caption
+      x_label: "load λ (kg), ms = 320 + λ"
+      y_label: "K3 (N·s/m)"
+      series:
+        - per_controller: *gain_controllers
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.gain.*.0.2
+    - name: gain_4
+      title: "Gain K4(ms) on x4 = żu versus the load λ (λ̄ = 64)"
+      caption: *gain_caption
+      x_label: "load λ (kg), ms = 320 + λ"
+      y_label: "K4 (N·s/m)"
+      series:
+        - per_controller: *gain_controllers
+          x: controllers.{c}.lmi.over_load_range.load
+          y: controllers.{c}.lmi.over_load_range.gain.*.0.3
+    - name: poles
+      title: "Closed-loop poles at nine loads λ on [−64, 64] and the strip −38 < Re s < −2"
+      caption: >
+        All poles of A + B K(ms) at λ = −64, −48, …, 64 kg, computed for the closed loop
+        at each λ, independently of the LMI; the region ℘(−38, −2) of (2.82)–(2.83)
+        between the dashed lines.
+      kind: scatter
+      x_label: "Re s (1/s)"
+      y_label: "Im s (rad/s)"
+      x_lines: [-38, -2]
+      series:
+        - per_controller: [ld_64]
+          x: controllers.{c}.lmi.over_load_range.poles_real
+          y: controllers.{c}.lmi.over_load_range.poles_imag
+        - per_controller: [cg_64]
+          x: controllers.{c}.lmi.over_load_range.poles_real
+          y: controllers.{c}.lmi.over_load_range.poles_imag
 variants:
   lambda_minus_64: {ms: 256.0}
   lambda_plus_64: {ms: 384.0}

@@ -109,6 +109,24 @@ controllers:
     actuator: [{type: saturated}]
 report:
   figure_controllers: [passive, sd_h10, sd_robust, book_robust, k_continuous]
+  plots:
+    - name: gamma_vs_period
+      title: "γmin versus the sampling period h (Table 6.2)"
+      caption: >
+        The smallest γ Theorem 6.8 guarantees (‖z̈s‖2 < γ‖żr‖2) on the nominal plant for
+        each h, with ε = 1 as printed, and at h = 25 ms with ε searched.
+      x_label: "sampling period h (s)"
+      y_label: "γmin (1/s)"
+      published: true
+      series:
+        - label: "Theorem 6.8, ε = 1"
+          controllers: [sd_h5, sd_h10, sd_h15, sd_h20, sd_h25]
+          x: controllers.{c}.design.period
+          y: controllers.{c}.gamma
+        - label: "Theorem 6.8, ε searched"
+          controllers: [sd_h25_eps]
+          x: controllers.{c}.design.period
+          y: controllers.{c}.gamma
 variants:
   ms873_mu104: {ms: 873.0, mu: 104.0}
   ms873_mu124: {ms: 873.0, mu: 124.0}

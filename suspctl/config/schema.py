@@ -60,10 +60,97 @@ class EvaluationSpec(Section):
         return v
 
 
+Controllers = Annotated[list[Name], Field(min_length=1)]
+
+
+class PlotSeries(Section):
+    """One series of a metric plot: the values at the path ``y`` against those at ``x``,
+    paired in order. A path is a dotted path into metrics.json, as in ``published:``; it
+    resolves to a number or an array (nested lists, read in order), and a ``*`` component
+    stands for every index of the list there (``…over_load_range.gain.*.0.2``: entry 3 of
+    the gain at each load). Values that are None (a design's missing γ) are skipped."""
+
+    label: str | None = None
+    """Legend entry; ``{label}`` in it is replaced by the controller's label (with
+    ``per_controller``). None: the controller's label with ``per_controller``, else the
+    y path."""
+    x: str = Field(min_length=1)
+    """Path of the abscissae."""
+    y: str = Field(min_length=1)
+    """Path of the ordinates."""
+    controllers: Controllers | None = None
+    """One point per controller, ``{c}`` in x and y replaced by its name (both must be
+    numbers there), the points joined in this order: γmin against h over a sweep."""
+    per_controller: Controllers | None = None
+    """One line per controller, ``{c}`` in x and y replaced by its name: ‖T1‖2 against λ
+    for each λ̄. A controller whose design is infeasible and lacks the path is skipped."""
+
+    @field_validator("x", "y")
+    @classmethod
+    def _whole_wildcards(cls, v: str) -> str:
+        if any("*" in part and part != "*" for part in v.split(".")):
+            raise ValueError("a * must be a whole path component (a.*.b)")
+        return v
+
+    @model_validator(mode="after")
+    def _placeholders(self) -> "PlotSeries":
+        if self.controllers and self.per_controller:
+            raise ValueError("give controllers (a point each) or per_controller (a line "
+                             "each), not both")
+        uses_c = "{c}" in self.x + self.y
+        if (self.controllers or self.per_controller) and not uses_c:
+            raise ValueError("x or y must contain {c}, replaced by each controller's name")
+        if not (self.controllers or self.per_controller) and uses_c:
+            raise ValueError("{c} needs controllers or per_controller")
+        if "{label}" in (self.label or "") and self.per_controller is None:
+            raise ValueError("{label} in label needs per_controller")
+        return self
+
+
+class MetricPlot(Section):
+    """A figure of metrics against a swept quantity (γmin against h, ‖T1‖2 against λ, the
+    closed-loop poles), drawn from metrics.json as figures/plot_<name>.png. Within a
+    series the lines (one per controller) take colours C0, C1, …; series are told apart
+    by line style and marker, in order: solid ○, dashed ×, dotted △, dash-dot □."""
+
+    name: Name
+    """The figure's file name: figures/plot_<name>.png."""
+    title: str = Field(min_length=1)
+    caption: str = ""
+    """What the numbers are, beyond their paths (which the caption lists), e.g. "computed
+    for the closed loop at each λ, independently of the LMI"."""
+    x_label: str | None = None
+    """Axis label, with its unit. None: the first series' x path."""
+    y_label: str | None = None
+    """Axis label, with its unit. None: the first series' y path."""
+    kind: Literal["line", "scatter"] = "line"
+    """line: each series' points joined, with a marker at each; scatter: markers only
+    (the poles: x the real parts, y the imaginary parts)."""
+    x_lines: list[float] = []
+    """Vertical reference lines at these abscissae (the strip −38 < Re s < −2)."""
+    y_lines: list[float] = []
+    """Horizontal reference lines at these ordinates (a ratio's limit 1)."""
+    published: bool = False
+    """Overlay as markers labelled "published" every ``published:`` value whose quantity
+    is the y path of a plotted point; an error if there is none."""
+    series: list[PlotSeries] = Field(min_length=1)
+
+
 class ReportSpec(Section):
     figure_controllers: list[Name] | None = None
     """The controllers the figures draw (the tables show all); None: all. For experiments
     that sweep many designs (Table 2.3, Table 6.2)."""
+    plots: list[MetricPlot] = []
+    """Metric plots, drawn after the other figures (see :class:`MetricPlot`)."""
+
+    @field_validator("plots")
+    @classmethod
+    def _unique_names(cls, v: list[MetricPlot]) -> list[MetricPlot]:
+        names = [p.name for p in v]
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        if repeated:
+            raise ValueError(f"two plots are named {repeated[0]!r}")
+        return v
 
 
 class PublishedValue(Section):

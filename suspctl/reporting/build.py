@@ -12,6 +12,7 @@ import numpy as np
 from suspctl.reporting import figures
 from suspctl.reporting.content import experiment_document
 from suspctl.reporting.html import render_html
+from suspctl.reporting.metric_plots import resolve_plot
 from suspctl.reporting.pdf import render_pdf
 from suspctl.reporting.provenance import provenance
 from suspctl.vehicles.signals import Kind
@@ -59,6 +60,8 @@ def build_report(p, evaluation: dict, runs: dict) -> dict:
                              if isinstance(v, (int, float))},
         **{k: v for k, v in evaluation.items() if k != "curves"},
     }
+    plots = [resolve_plot(metrics, spec, e.published, p.file, f"report.plots.{i}")
+             for i, spec in enumerate(e.report.plots)]
     files: dict[str, bytes] = {}
     listed: list[tuple[str, str]] = []
     plant = p.plant()
@@ -107,6 +110,10 @@ def build_report(p, evaluation: dict, runs: dict) -> dict:
                                        meta[perf].unit)
             listed.append((path, f"PSD of {meta[perf].label} on input '{road}': Welch "
                                  f"estimate from the simulation and |G|²·Gq̇ of (3.77)."))
+    for plot in plots:
+        path = f"figures/plot_{plot.spec.name}.png"
+        files[path] = figures.metric_plot(plot)
+        listed.append((path, plot.caption))
     doc = experiment_document(exp, metrics, {"all": listed})
     files["metrics.json"] = metrics_json(metrics).encode()
     files["index.html"] = render_html(doc, back="../index.html").encode()

@@ -1,5 +1,6 @@
 """The report's figures, drawn as the book draws them: responses to each input with the
-constraint limits, σ̄ of w → body acceleration with the 4–8 Hz band, PSDs on ISO roads.
+constraint limits, σ̄ of w → body acceleration with the 4–8 Hz band, PSDs on ISO roads,
+and the metric plots an experiment declares (metrics against a swept quantity).
 
 Each function returns PNG bytes; PNGs carry no date, so the same data give the same bytes.
 """
@@ -7,6 +8,7 @@ Each function returns PNG bytes; PNGs carry no date, so the same data give the s
 from __future__ import annotations
 
 import io
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -15,6 +17,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from suspctl.vehicles.signals import Kind, Signal  # noqa: E402
+
+if TYPE_CHECKING:
+    from suspctl.reporting.metric_plots import ResolvedPlot
 
 _STYLE = {"figure.dpi": 110, "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
           "lines.linewidth": 1.2, "legend.fontsize": 8, "svg.hashsalt": "suspctl"}
@@ -42,7 +47,11 @@ def _panels(meta: dict[str, Signal]) -> list[list[str]]:
 _PER_CORNER = (Kind.STROKE, Kind.TIRE_DEFLECTION, Kind.TIRE_LOAD, Kind.FORCE)
 
 
-_CORNER_STYLES = ("-", "--", ":", "-.")
+_LINE_STYLES = ("-", "--", ":", "-.")
+"""Told apart in order: the corners of a response panel, the series of a metric plot."""
+
+_MARKERS = ("o", "x", "^", "s")
+"""The series of a metric plot, in order (with the line styles)."""
 
 
 def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
@@ -59,7 +68,7 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                     s = meta[name]
                     y = signals[name] / s.limit if ratio else signals[name]
                     label = labels[c] + (f" ({s.label})" if len(names) > 1 else "")
-                    ax.plot(t, y, color=f"C{i}", ls=_CORNER_STYLES[j % 4], label=label)
+                    ax.plot(t, y, color=f"C{i}", ls=_LINE_STYLES[j % 4], label=label)
             if ratio:
                 for lim in (-1, 1):
                     ax.axhline(lim, color="k", ls="--", lw=0.8)
@@ -136,4 +145,34 @@ def psds(curves: dict[str, dict], labels: dict[str, str], road: str, output_labe
         ax.set_ylabel(f"PSD of {output_label} ({unit})²/Hz")
         ax.set_title(f"PSD of {output_label} on input '{road}'")
         ax.legend(ncol=2)
+        return _png(fig)
+
+
+def metric_plot(plot: ResolvedPlot) -> bytes:
+    """One axes: each line in colour C<its place in its series>, its line style (none in
+    a scatter) and marker those of its series, the reference lines dashed, the book's
+    values as hollow black diamonds labelled "published"; a legend of more than four
+    lines goes below the axes."""
+    spec = plot.spec
+    with plt.rc_context(_STYLE):
+        fig, ax = plt.subplots(figsize=(7, 3.6))
+        for line in plot.lines:
+            ls = "none" if spec.kind == "scatter" else _LINE_STYLES[line.style % 4]
+            ax.plot(line.x, line.y, color=f"C{line.colour % 10}", ls=ls,
+                    marker=_MARKERS[line.style % 4], ms=4, label=line.label)
+        for x in spec.x_lines:
+            ax.axvline(x, color="k", ls="--", lw=0.8)
+        for y in spec.y_lines:
+            ax.axhline(y, color="k", ls="--", lw=0.8)
+        if plot.published:
+            x, y = zip(*plot.published)
+            ax.scatter(x, y, marker="D", s=36, facecolors="none", edgecolors="k", zorder=3,
+                       label="published")
+        ax.set_xlabel(plot.x_label)
+        ax.set_ylabel(plot.y_label)
+        ax.set_title(spec.title)
+        if len(plot.lines) > 4:
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+        elif plot.lines or plot.published:
+            ax.legend(loc="best")
         return _png(fig)

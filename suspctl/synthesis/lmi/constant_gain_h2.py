@@ -8,7 +8,9 @@ load_dependent.py with P̄i = P̄, K̄i = K̄, Si = S, imposed at ms1 and ms2 (n
 needed). The same objective (min γ1 = ‖T1‖2 bound), constraints (‖Tl‖G < 1) and pole
 region as the load-dependent design, so the two rows of Table 2.3 compare the Lyapunov
 functions alone. At λ̄ = 144 the book finds it infeasible; that is a result
-(allow_infeasible).
+(allow_infeasible). The a-posteriori check on the grid of loads is the load-dependent
+design's (``lmi.over_load_range``: norms, poles and the gain at each load, here the same
+K at every load).
 """
 
 from __future__ import annotations

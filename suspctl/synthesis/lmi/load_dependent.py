@@ -288,14 +288,24 @@ class PolytopicH2Spec(LmiDesignSpec):
 
     def check(self, law: LoadDependentGain, vary, gamma: float | None) -> dict:
         """The closed loop with K(ms) at each load of a grid over [−λ̄, λ̄], independently
-        of the LMIs: ‖T1‖2 (≤ γ1 guaranteed), ‖Tl‖G / limit (≤ 1), the poles (in the region)."""
+        of the LMIs: ‖T1‖2 (≤ γ1 guaranteed), ‖Tl‖G / limit (≤ 1), the poles (in the region).
+
+        Per load (lists in the order of ``load``, kg): ``gain``, the gain K(ms) of (2.104)
+        the loop runs (m × n, like the artifact's ``gain``; constant for the constant-gain
+        design), and ``poles_real``, ``poles_imag`` (1/s), all poles of A + B K(ms) in
+        numpy's sort_complex order, so that the lists do not depend on the eigensolver's."""
         loads = np.linspace(-self.load_range, self.load_range, self.check_points)
         out = {"load": loads, "h2": [], "peak_ratio": {}, "max_real_part": [],
-               "min_real_part": [], "in_region": []}
+               "min_real_part": [], "in_region": [], "gain": [], "poles_real": [],
+               "poles_imag": []}
         for lam in loads:
             plant = vary(ms=self.ms_nominal + lam)
-            cl = close_loop(plant, law.at(self.ms_nominal + lam))
-            poles = cl.poles()
+            controller = law.at(self.ms_nominal + lam)
+            cl = close_loop(plant, controller)
+            poles = np.sort_complex(cl.poles())
+            out["gain"].append(controller.Dc)
+            out["poles_real"].append(poles.real)
+            out["poles_imag"].append(poles.imag)
             out["max_real_part"].append(float(np.max(poles.real)))
             out["min_real_part"].append(float(np.min(poles.real)))
             out["in_region"].append(self.pole_region.contains(poles))
