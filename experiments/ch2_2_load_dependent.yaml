@@ -34,7 +34,10 @@ description: >
   P̄2(1,4) = −0.0026): rounded to four decimals the matrices no longer satisfy the LMIs
   (status given, no γ; lmi.vertex_margins shows (2.78) failing at ms = 256 and (2.82) at
   both vertices),
-  but the closed loop with its K(ms) meets every objective at every load checked. The
+  but the closed loop with its K(ms) meets every objective at every load checked. Its
+  K(ms) is sensitive to that rounding: P̄1 as printed has condition number 1.3e4 (smallest
+  eigenvalue 8e−5), and K̄1P̄1⁻¹ at λ = −64 has K3 = −278 N·s/m where ours is −1126 (the
+  gain plots: book_64's K3 jumps to −1089 at λ = −48). The
   variants are λ = ±64 (λ = 0 is the nominal vehicle); for λ̄ = 32 they lie outside the
   design range, where α is clipped to the nearest vertex and nothing is guaranteed.
   Inputs: the ISO 8608 road of Gq(n0) = 512e−6 m³ at 30 m/s (band-limited white road
