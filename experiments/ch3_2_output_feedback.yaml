@@ -24,8 +24,8 @@ description: >
   (the invariant point; 2.1's state-feedback optimum sits there too). Σ2 reaches that
   bound (γ = 8.78 against the book's 4.8113); the book's example must differ in its data.
   That bound alone fixes Σ2's optimum, so the rest of its response is whatever the
-  centred solution gives: off the tire-hop peak it is no better than passive (its 4–8 Hz
-  norm and its RMS z̈s on roads A–D are slightly above passive's).
+  centred solution gives: off the tire-hop peak it is no better than passive (4–8 Hz
+  norm 6.36 against passive's 5.39; RMS z̈s on roads A–D 1 % above passive's).
   The finite-frequency optimum lies at infinity: the variables grow without bound towards
   the infimum (phase 1 of the solve stops inaccurate at γ ≈ 2.69), and γ is what the
   centred, strictly feasible design certifies (lmi.message gives the backoff; the
