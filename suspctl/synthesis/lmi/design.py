@@ -15,6 +15,7 @@ import numpy as np
 
 from suspctl.config.limits import Limits
 from suspctl.controllers.linear import LinearController
+from suspctl.errors import SynthesisFailed
 from suspctl.synthesis.base import ControllerSpec
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data
 from suspctl.vehicles.linear_plant import LinearPlant
@@ -47,6 +48,14 @@ class LmiDesignSpec(ControllerSpec):
 
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
         raise NotImplementedError
+
+    def scaled_fixed_gain(self, d: DesignData) -> np.ndarray:
+        """The design's ``fixed_gain`` K in the scaled coordinates of ``d``."""
+        K = np.atleast_2d(np.asarray(self.fixed_gain, dtype=float))
+        if K.shape != d.B.shape[::-1]:
+            raise SynthesisFailed(f"fixed_gain has shape {K.shape}, the plant needs "
+                                  f"{d.B.shape[::-1]}", key="fixed_gain")
+        return d.scaled_gain(K)
 
     def design_data(self, plant: LinearPlant, limits: Limits, scale: bool) -> DesignData:
         """What the inequalities read from the plant (output feedback adds its sensors)."""

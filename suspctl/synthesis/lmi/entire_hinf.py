@@ -27,7 +27,7 @@ from pydantic import Field
 from suspctl.config.base import Positive
 from suspctl.synthesis.lmi.design import LmiDesignSpec
 from suspctl.synthesis.lmi.problem_data import DesignData
-from suspctl.synthesis.lmi.program import LmiProgram, Outcome
+from suspctl.synthesis.lmi.program import Outcome, solve_blocks
 
 
 def blocks(d: DesignData, Q, Y, g, rho: float, bmat) -> dict:
@@ -66,26 +66,19 @@ class EntireHinfSpec(LmiDesignSpec):
                 return {"outcome": Outcome("infeasible", None, self.solver_name, 0.0,
                                            "A + B·K is not Hurwitz: no Lyapunov certificate "
                                            "exists")}, {}
-        prog = LmiProgram()
         Q = cp.Variable((n, n), symmetric=True)
-        g = cp.Variable(nonneg=True)
-        Y = (self.scaled_fixed_gain(d) @ Q if self.fixed_gain is not None
-             else cp.Variable((m_u, n)))
-        for name, M in blocks(d, Q, Y, g, self.rho, cp.bmat).items():
-            prog.negative(name, M)
-        outcome = prog.solve(g, self.solver_name)
-        if outcome.status != "optimal":
-            return {"outcome": outcome}, {}
-        Qv, Yv = Q.value, np.asarray(Y.value).reshape(m_u, n)
-        return {"outcome": outcome}, {"Q": Qv, "Y": Yv, "g": float(g.value),
-                                      "K": Yv @ np.linalg.inv(Qv)}
+        v = {"Q": Q, "g": cp.Variable(nonneg=True),
+             "Y": (self.scaled_fixed_gain(d) @ Q if self.fixed_gain is not None
+                   else cp.Variable((m_u, n)))}
+        outcome, values = solve_blocks(blocks(d, Q, v["Y"], v["g"], self.rho, cp.bmat), v,
+                                       self.solver_name)
+        if values:
+            values["K"] = values["Y"] @ np.linalg.inv(values["Q"])
+        return {"outcome": outcome}, values
 
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
         """The same inequalities in the original coordinates (Q = Tx Q̃ Txᵀ, Y = su Ỹ Txᵀ)."""
         Q = d.Tx @ values["Q"] @ d.Tx.T
         Y = d.su * values["Y"] @ d.Tx.T
         return blocks(raw, Q, Y, values["g"], self.rho, np.block)
-
-    def scaled_fixed_gain(self, d: DesignData) -> np.ndarray:
-        return d.scaled_gain(np.atleast_2d(np.asarray(self.fixed_gain, dtype=float)))
 

@@ -87,7 +87,6 @@ from pydantic import Field, model_validator
 
 from suspctl.config.base import Positive, Section
 from suspctl.controllers.linear import LinearController
-from suspctl.errors import SynthesisFailed
 from suspctl.synthesis.lmi.complex_lmi import real_form
 from suspctl.synthesis.lmi.design import LmiDesignSpec
 from suspctl.synthesis.lmi.problem_data import DesignData
@@ -284,25 +283,16 @@ class StateFeedbackSlack(SlackHinfDesign):
     def law(self, d: DesignData, values: dict) -> LinearController:
         if self.fixed_gain is not None:
             return super().law(d, values)
-        Kb = values[_GAIN].reshape(d.B.shape[1], -1)
-        return LinearController.static(d.gain(Kb @ np.linalg.inv(values["F"])))
+        return LinearController.static(d.gain(values[_GAIN] @ np.linalg.inv(values["F"])))
 
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
         """The same inequalities in the original coordinates. With x = Tx x̃ and u = su ũ,
         each n×n variable is X = Tx X̃ Txᵀ and K̄ = su K̃̄ Txᵀ (each inequality is then the
         scaled one under a congruence diag(Tx, …, I), or diag(1, su Tx) for (3.30))."""
-        v = {k: (d.su * x.reshape(d.B.shape[1], -1) @ d.Tx.T if k == _GAIN
-                 else d.Tx @ x @ d.Tx.T)
-             for k, x in values.items() if np.ndim(x) == 2 or k == _GAIN}
+        v = {k: (d.su * x @ d.Tx.T if k == _GAIN else d.Tx @ x @ d.Tx.T)
+             for k, x in values.items() if np.ndim(x) == 2}
         scalars = {k: x for k, x in values.items() if np.ndim(x) == 0}
         return self.blocks(raw, {**v, **scalars}, np.block)
-
-    def scaled_fixed_gain(self, d: DesignData) -> np.ndarray:
-        K = np.atleast_2d(np.asarray(self.fixed_gain, dtype=float))
-        if K.shape != d.B.shape[::-1]:
-            raise SynthesisFailed(f"fixed_gain has shape {K.shape}, the plant needs "
-                                  f"{d.B.shape[::-1]}", key="fixed_gain")
-        return d.scaled_gain(K)
 
 
 class BandPerformance(Section):

@@ -70,7 +70,7 @@ from suspctl.evaluation.delay_stability import DelayedLoop, certify_delayed
 from suspctl.synthesis.lmi.complex_lmi import real_form
 from suspctl.synthesis.lmi.design import LmiDesignSpec
 from suspctl.synthesis.lmi.problem_data import DesignData
-from suspctl.synthesis.lmi.program import LmiProgram
+from suspctl.synthesis.lmi.program import solve_blocks
 
 MAX_GRID = 64
 """The largest (α, β2) grid one synthesis may solve (each point at most len(time_units)
@@ -282,14 +282,9 @@ class InputDelayHinfSpec(LmiDesignSpec):
         v["Kb"] = (self.scaled_fixed_gain(d) @ v["Yb"].T if self.fixed_gain is not None
                    else cp.Variable((m_u, n)))
         v["g"] = cp.Variable(nonneg=True)
-        prog = LmiProgram()
-        for name, M in blocks(d, v, bmat=cp.bmat, **args).items():
-            prog.negative(name, M)
-        outcome = prog.solve(v["g"], self.solver_name)
-        if outcome.status != "optimal":
+        outcome, values = solve_blocks(blocks(d, v, bmat=cp.bmat, **args), v, self.solver_name)
+        if not values:
             return outcome, {}
-        values = {k: np.asarray(x.value, dtype=float).reshape(x.shape) for k, x in v.items()}
-        values["g"] = float(v["g"].value)
         values["K"] = values["Kb"] @ np.linalg.inv(values["Yb"].T)
         if "P2" not in values:
             values["P2"] = printed_p2(d, values, args["rho"])
@@ -305,6 +300,3 @@ class InputDelayHinfSpec(LmiDesignSpec):
         v["Kb"] = d.su * values["Kb"] @ d.Tx.T / T0 ** _TIME_POWER["Kb"]
         v["g"] = values["g"]
         return blocks(raw, v, bmat=np.block, **self._in_time_unit(1.0, alpha, beta2))
-
-    def scaled_fixed_gain(self, d: DesignData) -> np.ndarray:
-        return d.scaled_gain(np.atleast_2d(np.asarray(self.fixed_gain, dtype=float)))

@@ -51,6 +51,11 @@ _LYAPUNOV = ("P1", "P", "Q", "P3", "P4")
 """The free matrices of Theorem 3.5 on the closed loop, each P̃ = Π2ᵀ P Π2 in the solve."""
 
 
+def _in_original_coordinates(d: DesignData, r: cov.Reconstruction) -> LinearController:
+    """The controller (3.49) of the scaled design ``d``: u = su·ũ, y unscaled."""
+    return LinearController(r.Ak, r.Bk, d.su * r.Ck, d.su * r.Dk, d.Cy @ np.linalg.inv(d.Tx))
+
+
 class OutputFeedback(Section):
     """What both output-feedback designs share: the sensors, the variables of the change
     of variables, the reconstruction (3.49) and the check of the reconstructed loop."""
@@ -95,14 +100,11 @@ class OutputFeedback(Section):
         return cov.linearised_terms(d, v)
 
     def law(self, d: DesignData, values: dict) -> LinearController:
-        """(3.49) in the original coordinates: u = su·ũ, y unscaled."""
-        r = cov.reconstruct(d, values)
-        return LinearController(r.Ak, r.Bk, d.su * r.Ck, d.su * r.Dk,
-                                d.Cy @ np.linalg.inv(d.Tx))
+        return _in_original_coordinates(d, cov.reconstruct(d, values))
 
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
         r = cov.reconstruct(d, values)
-        k = self.law(d, values)
+        k = _in_original_coordinates(d, r)
         loop = cov.closed_loop(raw, k.Ac, k.Bc, k.Cc, k.Dc)
         T = block_diag(d.Tx, np.eye(k.n_states))
         Pi2i = np.linalg.inv(r.Pi2)

@@ -124,13 +124,14 @@ class LmiProgram:
 
 def solve_blocks(blocks: dict, variables: dict, solver: str) -> tuple[Outcome, dict]:
     """Minimise g = ``variables["g"]`` (γ²) subject to every block < 0: the outcome and the
-    variables' values (g a float), or no values if the solve was not optimal."""
+    variables' values in their shapes (g a float), or no values if the solve was not
+    optimal. A variable may be an expression (K̄ = K F̄ for a given K)."""
     prog = LmiProgram()
     for name, M in blocks.items():
         prog.negative(name, M)
     outcome = prog.solve(variables["g"], solver)
     if outcome.status != "optimal":
         return outcome, {}
-    values = {k: np.asarray(x.value) for k, x in variables.items()}
+    values = {k: np.asarray(x.value).reshape(x.shape) for k, x in variables.items()}
     values["g"] = float(values["g"])
     return outcome, values
