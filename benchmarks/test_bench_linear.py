@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from scipy.signal import lsim
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.roads.bump import BumpSpec
@@ -40,28 +40,28 @@ def problem():
 
 def test_suspctl_exact_discretisation(benchmark, problem):
     cl, t, w = problem
-    z = benchmark(simulate, cl.A, cl.E, w, DT)
+    z = benchmark(simulate, cl.A, cl.Bw, w, DT)
     assert z.shape == (4, t.size)
 
 
 def test_scipy_lsim(benchmark, problem):
     cl, t, w = problem
-    _, _, x = benchmark(lsim, (cl.A, cl.E, np.eye(4), np.zeros((4, 1))), w[0], t, interp=True)
-    np.testing.assert_allclose(x.T, simulate(cl.A, cl.E, w, DT), atol=1e-9)
+    _, _, x = benchmark(lsim, (cl.A, cl.Bw, np.eye(4), np.zeros((4, 1))), w[0], t, interp=True)
+    np.testing.assert_allclose(x.T, simulate(cl.A, cl.Bw, w, DT), atol=1e-9)
 
 
 def test_python_control_forced_response(benchmark, problem):
     cl, t, w = problem
-    sys = control.ss(cl.A, cl.E, np.eye(4), np.zeros((4, 1)))
+    sys = control.ss(cl.A, cl.Bw, np.eye(4), np.zeros((4, 1)))
     r = benchmark(control.forced_response, sys, t, w[0])
-    np.testing.assert_allclose(r.states, simulate(cl.A, cl.E, w, DT), atol=1e-9)
+    np.testing.assert_allclose(r.states, simulate(cl.A, cl.Bw, w, DT), atol=1e-9)
 
 
 @pytest.fixture(scope="module")
 def variants():
     loops = [_problem(ms)[0] for ms in np.linspace(250, 450, 1000)]
     _, t, w = _problem()
-    return np.stack([c.A for c in loops]), np.stack([c.E for c in loops]), w
+    return np.stack([c.A for c in loops]), np.stack([c.Bw for c in loops]), w
 
 
 def test_batch_of_1000_variants_one_call(benchmark, variants):

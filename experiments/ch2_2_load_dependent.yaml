@@ -55,22 +55,25 @@ limits:
   force_max: 1000
 controllers:
   passive: {type: passive, label: Passive}
-  ld_32: {type: load_dependent_h2, label: "Load-dependent, λ̄ = 32", load_range: 32}
-  ld_64: {type: load_dependent_h2, label: "Load-dependent, λ̄ = 64", load_range: 64}
-  ld_96: {type: load_dependent_h2, label: "Load-dependent, λ̄ = 96", load_range: 96}
-  ld_128: {type: load_dependent_h2, label: "Load-dependent, λ̄ = 128", load_range: 128}
-  ld_144: {type: load_dependent_h2, label: "Load-dependent, λ̄ = 144", load_range: 144}
-  cg_32: {type: constant_gain_h2, label: "Constant gain, λ̄ = 32", load_range: 32,
+  ld_32: {<<: &sect_2_2 {road_roughness: 512.0e-6, speed: 30.0,
+                           pole_region: {kind: strip, left: -38.0, right: -2.0}},
+          type: load_dependent_h2, label: "Load-dependent, λ̄ = 32", load_range: 32}
+  ld_64: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 64", load_range: 64}
+  ld_96: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 96", load_range: 96}
+  ld_128: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 128", load_range: 128}
+  ld_144: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 144", load_range: 144}
+  cg_32: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 32", load_range: 32,
           allow_infeasible: true}
-  cg_64: {type: constant_gain_h2, label: "Constant gain, λ̄ = 64", load_range: 64,
+  cg_64: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 64", load_range: 64,
           allow_infeasible: true}
-  cg_96: {type: constant_gain_h2, label: "Constant gain, λ̄ = 96", load_range: 96,
+  cg_96: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 96", load_range: 96,
           allow_infeasible: true}
-  cg_128: {type: constant_gain_h2, label: "Constant gain, λ̄ = 128", load_range: 128,
+  cg_128: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 128", load_range: 128,
           allow_infeasible: true}
-  cg_144: {type: constant_gain_h2, label: "Constant gain, λ̄ = 144", load_range: 144,
+  cg_144: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 144", load_range: 144,
           allow_infeasible: true}
   book_64:
+    <<: *sect_2_2
     type: load_dependent_h2
     label: "Book's load-dependent, λ̄ = 64"
     load_range: 64

@@ -39,15 +39,21 @@ controllers:
   k_f:
     type: finite_frequency_hinf
     label: K_F of Sect. 3.1.2, certified (finite)
+    rho: 0.9
+    eta: 10000
     band_hz: [4, 8]
     fixed_gain: [5033, -13155, -5329, -547]
   k_e:
     type: entire_frequency_slack_hinf
     label: K_E of Sect. 3.1.2, certified (entire)
+    rho: 0.9
+    eta: 10000
     fixed_gain: [13900, 4263, -932, -400]
   practical:
     type: finite_frequency_hinf
     label: Controller I with Re λ < −2 s⁻¹
+    rho: 0.9
+    eta: 10000
     band_hz: [4, 8]
     pole_region: {max_real: -2.0}
 inputs:

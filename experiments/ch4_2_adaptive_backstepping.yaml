@@ -11,7 +11,7 @@ description: >
   r = 0.001, k1..k4 = 10, theta1 in [1/1300, 1/1000], theta2 in [1/700, 1/500]; initial
   estimates 1/1100, 1/700; the plant has M = 1200, I = 600). Initial state zc = 3 cm,
   phi = 0.03 rad, z1 = z2 = 1 cm. Road zo = 0.03 sin(6 pi t) under both wheels at once,
-  the reading of SCENARIOS.md that reproduces Table 4.4 (wheelbase_delay: false; the book
+  the reading of docs/scenarios.md (Sect. 4.2) that reproduces Table 4.4 (wheelbase_delay: false; the book
   also states V = 20 m/s, which would delay the rear wheel by (a+b)/V = 0.135 s, see
   ch4_2_model_mismatch). RMS over 0-5 s at 1 kHz.
   What the active rows measure: the law cancels the suspension forces, so with the error
@@ -32,26 +32,30 @@ limits:
 controllers:
   passive: {type: passive, label: Passive}
   abs_tr05:
-    type: adaptive_backstepping
+    <<: &table_4_3
+      type: adaptive_backstepping
+      mass: {range: [1000.0, 1300.0], initial: 1100.0, rate: 0.001}
+      inertia: {range: [500.0, 700.0], initial: 700.0, rate: 0.001}
+      k1: 10.0
+      k2: 10.0
+      k3: 10.0
+      k4: 10.0
     label: "ABS, Tr = 0.5 s"
     settling_time: 0.5
-    reference_start: &x0 {zc: 0.03, phi: 0.03, z1: 0.01, z2: 0.01}
   abs_tr1:
-    type: adaptive_backstepping
+    <<: *table_4_3
     label: "ABS, Tr = 1 s"
     settling_time: 1.0
-    reference_start: *x0
   abs_tr2:
-    type: adaptive_backstepping
+    <<: *table_4_3
     label: "ABS, Tr = 2 s"
     settling_time: 2.0
-    reference_start: *x0
 inputs:
   sine: {type: sine, amplitude: 0.03, frequency: 3.0, wheelbase_delay: false, duration: 5.0}
 simulation:
   dt: 0.001
   engine: rk4
-  initial_state: *x0
+  initial_state: {zc: 0.03, phi: 0.03, z1: 0.01, z2: 0.01}
 published:
   - {quantity: runs.passive.sine.body_acc.rms, value: 1.2146, source: "Table 4.4"}
   - {quantity: runs.passive.sine.pitch_acc.rms, value: 0.5196, source: "Table 4.4"}

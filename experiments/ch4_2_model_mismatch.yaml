@@ -36,15 +36,20 @@ variants:
 controllers:
   passive: {type: passive, label: Passive}
   abs_tr1:
-    type: adaptive_backstepping
+    <<: &table_4_3
+      type: adaptive_backstepping
+      mass: {range: [1000.0, 1300.0], initial: 1100.0, rate: 0.001}
+      inertia: {range: [500.0, 700.0], initial: 700.0, rate: 0.001}
+      k1: 10.0
+      k2: 10.0
+      k3: 10.0
+      k4: 10.0
     label: "ABS, Tr = 1 s"
     settling_time: 1.0
-    reference_start: &x0 {zc: 0.03, phi: 0.03, z1: 0.01, z2: 0.01}
   abs_tr1_model10:
-    type: adaptive_backstepping
+    <<: *table_4_3
     label: "ABS, Tr = 1 s, springs/dampers -10 %"
     settling_time: 1.0
-    reference_start: *x0
     model_params: {kf1: 13500.0, kr1: 13500.0, knf1: 900.0, knr1: 900.0, be: 1350.0,
                    bc: 1080.0}
 inputs:
@@ -53,4 +58,4 @@ inputs:
 simulation:
   dt: 0.001
   engine: rk4
-  initial_state: *x0
+  initial_state: {zc: 0.03, phi: 0.03, z1: 0.01, z2: 0.01}

@@ -34,16 +34,32 @@ limits:
 controllers:
   passive: {type: passive, label: Passive}
   s1:
-    type: saturated_arc
+    <<: &table_5_2
+      type: saturated_arc
+      mass: {range: [1000.0, 1300.0], initial: 1250.0, rate: 0.001}
+      inertia: {range: [500.0, 700.0], initial: 550.0, rate: 0.001}
+      k1: 10.0
+      k2: 40.0
+      k3: 10.0
+      k4: 40.0
+      h: 100.0
+      ka: 39.0
+      epsilon: 250.0
+      reference_filter: 0.01
+    ko: 10.0
+    kl: 10.0
+    m: 2.0
+    c_minus: 0.1
+    c_plus: 100.0
     label: "S1: saturated, anti-windup"
     actuator: [{type: saturated, force_max: 1500}]
   s2:
-    type: saturated_arc
+    <<: *table_5_2
     label: "S2: saturated, no anti-windup"
     anti_windup: false
     actuator: [{type: saturated, force_max: 1500}]
   s3:
-    type: saturated_arc
+    <<: *table_5_2
     label: "S3: unconstrained"
     anti_windup: false
 inputs:

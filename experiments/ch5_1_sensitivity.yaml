@@ -22,10 +22,32 @@ limits:
   stroke_max: 0.1
   force_max: 1500
 controllers:
-  s1_eps25: &s1 {type: saturated_arc, label: "S1, eps 25", epsilon: 25.0,
-                 actuator: [{type: saturated, force_max: 1500}]}
-  s2_eps25: &s2 {type: saturated_arc, label: "S2, eps 25", epsilon: 25.0, anti_windup: false,
-                 actuator: [{type: saturated, force_max: 1500}]}
+  s2_eps25: &s2
+    <<: &table_5_2
+      type: saturated_arc
+      mass: {range: [1000.0, 1300.0], initial: 1250.0, rate: 0.001}
+      inertia: {range: [500.0, 700.0], initial: 550.0, rate: 0.001}
+      k1: 10.0
+      k2: 40.0
+      k3: 10.0
+      k4: 40.0
+      h: 100.0
+      ka: 39.0
+      epsilon: 250.0
+      reference_filter: 0.01
+    label: "S2, eps 25"
+    epsilon: 25.0
+    anti_windup: false
+    actuator: [{type: saturated, force_max: 1500}]
+  s1_eps25: &s1
+    <<: *s2
+    anti_windup: true
+    ko: 10.0
+    kl: 10.0
+    m: 2.0
+    c_minus: 0.1
+    c_plus: 100.0
+    label: "S1, eps 25"
   s1_eps250: {<<: *s1, label: "S1, eps 250", epsilon: 250.0}
   s2_eps250: {<<: *s2, label: "S2, eps 250", epsilon: 250.0}
   s1_eps2500: {<<: *s1, label: "S1, eps 2500", epsilon: 2500.0}

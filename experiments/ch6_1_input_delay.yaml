@@ -34,14 +34,12 @@ controllers:
   finite:
     type: input_delay_hinf
     label: Finite frequency, d = 5 ms (ours)
-    delay: 0.005
     frequency: finite
     rho: 0.01
     actuator: [{type: delayed, delay: 0.005}]
   finite_dissipative:
     type: input_delay_hinf
     label: Finite frequency + dissipation inequality, d = 5 ms (ours)
-    delay: 0.005
     frequency: finite
     reachable_set: dissipative
     rho: 0.01
@@ -49,14 +47,12 @@ controllers:
   entire:
     type: input_delay_hinf
     label: Entire frequency, d = 5 ms (ours)
-    delay: 0.005
     frequency: entire
     rho: 0.01
     actuator: [{type: delayed, delay: 0.005}]
   book_finite:
     type: input_delay_hinf
     label: Book's finite-frequency K, certified
-    delay: 0.005
     frequency: finite
     rho: 0.01
     fixed_gain: [16985, 5127, 180, -654]
@@ -64,7 +60,6 @@ controllers:
   book_entire:
     type: input_delay_hinf
     label: Book's entire-frequency K (Du & Zhang), certified
-    delay: 0.005
     frequency: entire
     rho: 0.01
     fixed_gain: [17799, 2873, 485, -308]

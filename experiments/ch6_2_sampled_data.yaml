@@ -33,68 +33,68 @@ controllers:
   sd_h5:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 5 ms
-    period: 0.005
+    rho: 1.0
     actuator: [{type: sampled, period: 0.005}]
   sd_h10:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 10 ms
-    period: 0.01
+    rho: 1.0
     actuator: [{type: sampled, period: 0.01}]
   sd_h15:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 15 ms
-    period: 0.015
+    rho: 1.0
     actuator: [{type: sampled, period: 0.015}]
   sd_h20:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 20 ms
-    period: 0.02
+    rho: 1.0
     actuator: [{type: sampled, period: 0.02}]
   sd_h25:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 25 ms
-    period: 0.025
+    rho: 1.0
     actuator: [{type: sampled, period: 0.025}]
   sd_h25_saturated:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 25 ms, saturated at umax
-    period: 0.025
+    rho: 1.0
     actuator: [{type: sampled, period: 0.025}, {type: saturated}]
   sd_h25_eps:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 25 ms, ε searched
-    period: 0.025
+    rho: 1.0
     epsilon: [2, 3, 4]
     actuator: [{type: sampled, period: 0.025}]
   sd_robust:
     type: sampled_data_hinf
     label: Robust sampled-data H∞, h = 10 ms
-    period: 0.01
+    rho: 1.0
     polytope: {ms: [873, 1073], mu: [104, 124]}
     actuator: [{type: sampled, period: 0.01}]
   sd_robust_eps:
     type: sampled_data_hinf
     label: Robust sampled-data H∞, h = 10 ms, ε searched
-    period: 0.01
+    rho: 1.0
     polytope: {ms: [873, 1073], mu: [104, 124]}
     epsilon: [2, 3, 4]
     actuator: [{type: sampled, period: 0.01}]
   book_nominal:
     type: sampled_data_hinf
     label: Book's nominal K (h = 10 ms), certified
-    period: 0.01
+    rho: 1.0
     fixed_gain: [764.6, 3636.2, -5329.2, -543.8]
     actuator: [{type: sampled, period: 0.01}]
   book_nominal_flipped:
     type: sampled_data_hinf
     label: Book's nominal K, last entry +543.8, certified
-    period: 0.01
+    rho: 1.0
     fixed_gain: [764.6, 3636.2, -5329.2, 543.8]
     actuator: [{type: sampled, period: 0.01}]
   book_robust:
     type: sampled_data_hinf
     label: Book's robust K (h = 10 ms), certified on the polytope
-    period: 0.01
+    rho: 1.0
     polytope: {ms: [873, 1073], mu: [104, 124]}
     fixed_gain: [1330.8, 3956.4, -5581.9, 543.8]
     actuator: [{type: sampled, period: 0.01}]

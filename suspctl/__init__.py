@@ -5,13 +5,34 @@ The stages are plain functions; each takes an experiment file path (or a loaded
 
     from suspctl import load_experiment, synthesize, simulate, evaluate, report
     exp = load_experiment("experiments/ch1_passive.yaml", ["vehicle.params.ms=400"])
-    metrics = evaluate(exp)
+    evaluation = evaluate(exp)
     folder = report(exp, out="reports/heavier")
+
+The names are resolved on first use (PEP 562), so ``import suspctl`` imports nothing heavy.
 """
 
-from suspctl.config.loader import load_experiment
-from suspctl.config.schema import Experiment
-from suspctl.pipeline import Pipeline, evaluate, report, run, simulate, synthesize
+from importlib import import_module
 
-__all__ = ["Experiment", "Pipeline", "evaluate", "load_experiment", "report", "run",
-           "simulate", "synthesize"]
+_API = {
+    "Experiment": "suspctl.config.schema",
+    "load_experiment": "suspctl.config.loader",
+    "synthesize": "suspctl.pipeline.api",
+    "simulate": "suspctl.pipeline.api",
+    "evaluate": "suspctl.pipeline.api",
+    "report": "suspctl.pipeline.api",
+    "run": "suspctl.pipeline.api",
+}
+
+__all__ = sorted(_API)
+
+
+def __getattr__(name: str):
+    if name not in _API:
+        raise AttributeError(f"module 'suspctl' has no attribute {name!r}")
+    value = getattr(import_module(_API[name]), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(list(globals()) + __all__)

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from suspctl import artifacts
+from suspctl import serial
 
 _MAGIC = b"SUSPCTL1"
 _DIGEST = 32
@@ -53,13 +53,17 @@ class Cache:
             path.unlink(missing_ok=True)
             return None
         try:
-            return artifacts.from_bytes(body)
+            return serial.from_bytes(body)
         except Exception:
             path.unlink(missing_ok=True)
             return None
 
+    def has(self, stage: str, key: str) -> bool:
+        """An entry is there (not checked: :meth:`get` checks it)."""
+        return self._path(stage, key).is_file()
+
     def put(self, stage: str, key: str, artifact: Any) -> None:
-        body = artifacts.to_bytes(artifact)
+        body = serial.to_bytes(artifact)
         path = self._path(stage, key)
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{key}.", suffix=".tmp")

@@ -1,4 +1,5 @@
-"""The ``suspctl`` command: a thin layer over :mod:`suspctl.pipeline`."""
+"""The ``suspctl`` command: a thin layer over :mod:`suspctl.pipeline.api`. Its modules are
+imported by the commands that need them, so ``suspctl --help`` stays quick."""
 
 from __future__ import annotations
 
@@ -7,14 +8,8 @@ from typing import Annotated, Optional
 
 import typer
 from rich.console import Console
-from rich.progress import track
 
-from suspctl import pipeline
-from suspctl.cache import Cache
-from suspctl.config.loader import load_experiment
 from suspctl.errors import EXIT_DIFFERS, SuspctlError
-from suspctl.reporting.diff import diff as diff_metrics
-from suspctl.reporting.diff import load_metrics, load_tolerances, write_golden
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Design, reproduce and compare active-suspension controllers.")
@@ -51,6 +46,8 @@ class Reporter:
     def progress(self, items: list, label: str):
         if self.quiet or len(items) < 2 or not err.is_terminal:
             return items
+        from rich.progress import track
+
         return track(items, description=f"  {label}", console=err, transient=True)
 
 
@@ -60,13 +57,15 @@ def _fail(e: SuspctlError) -> None:
 
 
 def _stage(name: str, path: Path, overrides, cache_dir, force, quiet, out=None):
+    from suspctl.pipeline import api
+
     r = Reporter(quiet)
     kwargs = dict(cache_dir=cache_dir, force=force, overrides=overrides or [],
                   notify=r.notify, progress=r.progress)
     if out is not None:
         kwargs["out"] = out
     try:
-        return getattr(pipeline, name)(path, **kwargs), r
+        return getattr(api, name)(path, **kwargs), r
     except SuspctlError as e:
         _fail(e)
 
@@ -76,11 +75,16 @@ def synthesize(experiment: Experiment, set: Set = None, cache_dir: CacheDir = No
                force: Force = False, quiet: Quiet = False):
     """Design every controller of the experiment and certify it."""
     designs, _ = _stage("synthesize", experiment, set, cache_dir, force, quiet)
-    for name, a in designs.items():
-        cert = a.get("certificate", {})
-        hinf = cert.get("hinf", {}).get("slicot")
-        typer.echo(f"{name}: {a['status']}, gamma = {a.get('gamma')}, stable = "
-                   f"{cert.get('stable')}, achieved Hinf = {hinf}")
+    for name, d in designs.items():
+        line = f"{name}: {d.status.value}"
+        if d.gamma is not None:
+            line += f", γ = {d.gamma:.6g}"
+        cert = d.certificate
+        if cert is not None:
+            line += f", stable: {'yes' if cert.stable else 'no'}"
+            if cert.hinf is not None:
+                line += f", achieved H∞ = {cert.hinf['slicot']:.6g}"
+        typer.echo(line)
 
 
 @app.command()
@@ -89,24 +93,27 @@ def simulate(experiment: Experiment, set: Set = None, cache_dir: CacheDir = None
     """Simulate every controller on every input."""
     runs, _ = _stage("simulate", experiment, set, cache_dir, force, quiet)
     for c, by_input in runs.items():
-        for r, traj in by_input.items():
-            typer.echo(f"{c} × {r}: {traj['t'].size} samples to t = {traj['t'][-1]:g} s")
+        for r, run in by_input.items():
+            typer.echo(f"{c} × {r}: {run.t.size} samples to t = {run.t[-1]:g} s "
+                       f"({run.engine} engine)")
 
 
 @app.command()
 def evaluate(experiment: Experiment, set: Set = None, cache_dir: CacheDir = None,
              force: Force = False, quiet: Quiet = False):
     """Compute the metrics of every run and the published-vs-reproduced rows."""
-    metrics, _ = _stage("evaluate", experiment, set, cache_dir, force, quiet)
-    for c, by_input in metrics["runs"].items():
+    from suspctl.reporting.measures import common_measures
+
+    evaluation, _ = _stage("evaluate", experiment, set, cache_dir, force, quiet)
+    signals = {n: s.to_tree() for n, s in evaluation.signals.items()}
+    for c, by_input in evaluation.runs.items():
         for r, m in by_input.items():
-            acc = m["body_acc"]
-            typer.echo(f"{c} × {r}: RMS body acc {acc['rms']:.4g} m/s², peak stroke ratio "
-                       f"{m['stroke']['peak_ratio']:.3g}, peak tire ratio "
-                       f"{m['tire_deflection']['peak_ratio']:.3g}")
-    for row in metrics["comparisons"]:
-        typer.echo(f"{row['quantity']}: published {row['published']:.6g}, reproduced "
-                   f"{row['reproduced']:.6g} ({100 * row['rel_diff']:.2f} %, {row['status']})")
+            shown = [f"{label} {value:.4g}" for label, value in
+                     common_measures(m, signals).items() if value is not None]
+            typer.echo(f"{c} × {r}: " + ", ".join(shown))
+    for row in evaluation.comparisons:
+        typer.echo(f"{row.quantity}: published {row.published:.6g}, reproduced "
+                   f"{row.reproduced:.6g} ({100 * row.rel_diff:.2f} %, {row.status})")
 
 
 @app.command()
@@ -132,6 +139,8 @@ def reproduce_all(
     cache_dir: CacheDir = None, force: Force = False, quiet: Quiet = False,
 ):
     """Run every experiment file of a folder and write the reports and their index."""
+    from suspctl.config.loader import load_experiment
+    from suspctl.pipeline import api
     from suspctl.reporting.index import write_index
 
     files = sorted(experiments.glob("*.yaml"))
@@ -145,7 +154,7 @@ def reproduce_all(
         r = Reporter(quiet)
         try:
             exp = load_experiment(path)
-            pipeline.run(path, out=out / exp.name, cache_dir=cache_dir, force=force,
+            api.run(path, out=out / exp.name, cache_dir=cache_dir, force=force,
                          notify=r.notify, progress=r.progress)
         except SuspctlError as e:
             err.print(f"[red]error:[/red] {e}", highlight=False, soft_wrap=True)
@@ -164,6 +173,8 @@ def list_experiments(
     experiments: Annotated[Path, typer.Option(help="Folder of experiment files.")] = Path("experiments"),
 ):
     """The experiments with their book sections and titles."""
+    from suspctl.config.loader import load_experiment
+
     for path in sorted(experiments.glob("*.yaml")):
         try:
             e = load_experiment(path)
@@ -175,7 +186,10 @@ def list_experiments(
 @cache_app.command("ls")
 def cache_ls(cache_dir: CacheDir = None):
     """List cache entries: stage, key, size."""
-    entries = Cache(cache_dir or pipeline.default_cache_dir()).entries()
+    from suspctl.cache import Cache
+    from suspctl.pipeline.api import default_cache_dir
+
+    entries = Cache(cache_dir or default_cache_dir()).entries()
     for e in entries:
         typer.echo(f"{e.stage:<11} {e.key[:16]}  {e.size:>10} B")
     typer.echo(f"{len(entries)} entries, {sum(e.size for e in entries)} B")
@@ -185,7 +199,10 @@ def cache_ls(cache_dir: CacheDir = None):
 def cache_clean(cache_dir: CacheDir = None, older_than_days: Annotated[Optional[float], typer.Option(
         help="Remove only entries not written for this many days.")] = None):
     """Remove cache entries."""
-    n = Cache(cache_dir or pipeline.default_cache_dir()).clean(older_than_days)
+    from suspctl.cache import Cache
+    from suspctl.pipeline.api import default_cache_dir
+
+    n = Cache(cache_dir or default_cache_dir()).clean(older_than_days)
     typer.echo(f"removed {n} entries")
 
 
@@ -200,6 +217,9 @@ def diff(
 ):
     """Compare two metrics files (or report folders, or folders of them); exit 1 when any
     quantity differs beyond the tolerances."""
+    from suspctl.reporting.diff import diff as diff_metrics
+    from suspctl.reporting.diff import load_metrics, load_tolerances
+
     try:
         per_quantity = load_tolerances(tolerances) if tolerances else None
         differences = diff_metrics(load_metrics(a), load_metrics(b), rtol, atol, per_quantity)
@@ -219,6 +239,8 @@ def golden(
 ):
     """Make the reports' metrics the new golden metrics (review the diff before committing);
     quantities the tolerances file ignores are left out."""
+    from suspctl.reporting.diff import load_tolerances, write_golden
+
     tolerances = target / "tolerances.yaml"
     try:
         written = write_golden(reports, target,

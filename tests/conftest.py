@@ -53,6 +53,20 @@ def small_file(write_experiment, small_data) -> Path:
     return write_experiment(small_data)
 
 
+def design(spec, vehicle, limits, **kw):
+    """The design ``spec`` makes for the vehicle entry ``vehicle`` (a VehicleSpec)."""
+    from suspctl.vehicles.plant_family import PlantFamily
+
+    return spec.design(PlantFamily(vehicle, limits), limits, **kw)
+
+
+def law_of(design_):
+    """A linear design's controller."""
+    from suspctl.controllers.linear import LinearController
+
+    return LinearController.from_parameters(design_.law.parameters)
+
+
 @pytest.fixture(autouse=True)
 def isolated(tmp_path, monkeypatch):
     """Each test works in its own folder with its own cache."""

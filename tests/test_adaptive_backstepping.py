@@ -43,13 +43,13 @@ def test_reference_reaches_zero_at_Tr_with_zero_velocity(x0, v0, Tr):
 def test_exact_estimates_make_the_body_follow_the_reference(write_experiment):
     """θ̂ = θ: the acceleration is the reference's own, whatever the road does."""
     data = experiment(2.0, ("abs_tr1",))
-    data["controllers"]["abs_tr1"]["mass"] = {"range": [1000.0, 1300.0], "initial": 1200.0}
-    data["controllers"]["abs_tr1"]["inertia"] = {"range": [500.0, 700.0], "initial": 600.0}
+    data["controllers"]["abs_tr1"]["mass"] = {"range": [1000.0, 1300.0], "initial": 1200.0, "rate": 0.001}
+    data["controllers"]["abs_tr1"]["inertia"] = {"range": [500.0, 700.0], "initial": 600.0, "rate": 0.001}
     run = suspctl.simulate(write_experiment(data))["abs_tr1"]["sine"]
     ref = QuarticReference([0.03, 0.03], [0.0, 0.0], 1.0)
-    acc = np.array([ref(t)[2] for t in run["t"]]).T
+    acc = np.array([ref(t)[2] for t in run.t]).T
     for k, name in enumerate(("body_acc", "pitch_acc")):
-        assert np.abs(run["signals"][name] - acc[k]).max() < 2e-3 * np.abs(acc[k]).max()
+        assert np.abs(run.signals[name] - acc[k]).max() < 2e-3 * np.abs(acc[k]).max()
 
 
 def test_constraint_ratios_stay_below_one(write_experiment):
@@ -57,12 +57,12 @@ def test_constraint_ratios_stay_below_one(write_experiment):
     static loads (4.50)–(4.53), for every Tr."""
     metrics = suspctl.evaluate(write_experiment(experiment(2.5, ("abs_tr05", "abs_tr1",
                                                                  "abs_tr2"))))
-    for name, runs in metrics["runs"].items():
+    for name, runs in metrics.runs.items():
         run = runs["sine"]
         for signal in ("stroke_front", "stroke_rear", "force_front", "force_rear",
                        "tire_load_front", "tire_load_rear"):
             assert run[signal]["peak_ratio"] < 1, (name, signal)
-    assert metrics["runs"]["abs_tr2"]["sine"]["stroke_front"]["peak_ratio"] > 0.9  # not vacuous
+    assert metrics.runs["abs_tr2"]["sine"]["stroke_front"]["peak_ratio"] > 0.9  # not vacuous
 
 
 def test_halving_the_step_changes_the_rms_by_less_than_half_a_percent(write_experiment):
@@ -72,5 +72,5 @@ def test_halving_the_step_changes_the_rms_by_less_than_half_a_percent(write_expe
     fine = suspctl.evaluate(write_experiment(data, "fine.yaml"))
     for c in ("passive", "abs_tr05"):
         for signal in ("body_acc", "pitch_acc"):
-            a, b = (m["runs"][c]["sine"][signal]["rms"] for m in (coarse, fine))
+            a, b = (m.runs[c]["sine"][signal]["rms"] for m in (coarse, fine))
             assert abs(a - b) < 0.005 * b, (c, signal)

@@ -9,7 +9,7 @@ from scipy.integrate import trapezoid
 
 from suspctl.actuators.dc_motor import RegenerativeMotor
 from suspctl.actuators.dc_motor_spec import DCMotorRegenerativeSpec
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.self_powered import BRAKE, DRIVE, REGENERATION, run_energy
@@ -112,16 +112,16 @@ def test_cut_supply_and_shorted_motor_is_the_damper_of_8_9():
     np.testing.assert_array_equal(traj.xa[0], 0.0)
     damper = quarter_car(cs=car.cs + KI**2 / R).linear_plant(LIMITS)
     cl = close_loop(damper, LinearController.static(np.zeros((1, 4))))
-    z = simulate_exact(cl.A, cl.E, profile.zdot, dt)
+    z = simulate_exact(cl.A, cl.Bw, profile.zdot, dt)
     scale = np.abs(z).max(axis=1, keepdims=True)  # RK4 against the exact discretisation
     assert np.all(np.abs(traj.x - z) < 1e-4 * scale)
 
 
-def test_spec_builds_the_motor_on_the_quarter_car_stroke_velocity():
+def test_spec_builds_the_motor_on_the_vehicle_stroke_velocity():
     spec = DCMotorRegenerativeSpec.model_validate(
         {"type": "dc_motor_regenerative", "resistance": 16.06, "force_constant": 88.0,
          "capacitance": 165.0, "initial_voltage": 48.0})
-    m = spec.build(LIMITS)
+    m = spec.build(LIMITS, LinearVehicle.of(quarter_car(), LIMITS))
     assert m.stroke_velocity(np.array([0.1, 0.2, 0.7, 0.3])) == pytest.approx([0.4])
     assert m.capacitor_work(48.0) == 0.0
     with pytest.raises(ValidationError):

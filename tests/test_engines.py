@@ -24,9 +24,9 @@ def test_exact_and_rk4_agree_on_the_linear_full_car(write_experiment):
     path = write_experiment(FULL_CAR)
     exact = suspctl.evaluate(path)
     rk4 = suspctl.evaluate(path, overrides=["simulation.engine=rk4"])
-    differences = diff({"runs": exact["runs"]}, {"runs": rk4["runs"]}, rtol=1e-5, atol=1e-9)
+    differences = diff({"runs": exact.runs}, {"runs": rk4.runs}, rtol=1e-5, atol=1e-9)
     assert [d.path for d in differences] == ["runs.passive.bump.engine"]
-    roll = exact["runs"]["passive"]["bump"]["roll_acc"]["rms"]
+    roll = exact.runs["passive"]["bump"]["roll_acc"]["rms"]
     assert roll > 0  # the left bump is higher: the body rolls
 
 
@@ -37,8 +37,8 @@ def test_half_car_runs_on_rk4_from_an_initial_state(write_experiment):
                                "duration": 1.0, "speed": 20.0}}
     runs = suspctl.simulate(write_experiment(data))
     run = runs["passive"]["sine"]
-    assert run["engine"] == "rk4"
-    assert run["state"][0, 0] == pytest.approx(0.03)
+    assert run.engine == "rk4"
+    assert run.state[0, 0] == pytest.approx(0.03)
 
 
 def test_unknown_initial_state_names_the_key(write_experiment):
@@ -52,9 +52,9 @@ def test_saturated_actuator_clips_the_applied_force(write_experiment, small_data
     small_data["controllers"]["active"]["actuator"] = [{"type": "saturated", "force_max": 500}]
     runs = suspctl.simulate(write_experiment(small_data))
     run = runs["active"]["bump"]
-    assert run["engine"] == "rk4" and runs["passive"]["bump"]["engine"] == "exact"
-    assert abs(run["applied"]).max() <= 500 + 1e-9
-    assert abs(run["commanded"]).max() > 500
+    assert run.engine == "rk4" and runs["passive"]["bump"].engine == "exact"
+    assert abs(run.applied).max() <= 500 + 1e-9
+    assert abs(run.commanded).max() > 500
 
 
 def test_wheel_scale_needs_one_entry_per_wheel(write_experiment):
@@ -69,11 +69,11 @@ def test_variants_run_every_controller_on_each_vehicle(write_experiment, small_d
     small_data["variants"] = {"heavy": {"ms": 384.0}, "light": {"ms": 256.0}}
     path = write_experiment(small_data)
     metrics = suspctl.evaluate(path)
-    runs = metrics["runs"]["passive"]
+    runs = metrics.runs["passive"]
     assert set(runs) == {"bump", "road", "bump@heavy", "bump@light", "road@heavy", "road@light"}
     assert runs["bump@heavy"]["body_acc"]["rms"] != runs["bump"]["body_acc"]["rms"]
-    variants = metrics["controllers"]["active"]["certificate"]["variants"]
-    assert set(variants) == {"heavy", "light"} and variants["heavy"]["stable"]
+    variants = metrics.controllers["active"].certificate.variants
+    assert set(variants) == {"heavy", "light"} and variants["heavy"].stable
     folder = suspctl.report(path, out="variants")
     assert (folder / "figures" / "response_bump_at_heavy.png").exists()
 
@@ -92,7 +92,7 @@ def test_wheelbase_delay_can_be_switched_off(write_experiment):
     data["inputs"] = {"sine": {"type": "sine", "amplitude": 0.03, "frequency": 3,
                                "duration": 0.5, "wheelbase_delay": False}}
     run = suspctl.simulate(write_experiment(data))["passive"]["sine"]
-    assert (run["road_z"][0] == run["road_z"][1]).all()
+    assert (run.road_z[0] == run.road_z[1]).all()
     data["inputs"]["sine"]["wheelbase_delay"] = True
     with pytest.raises(ExperimentError, match="speed"):
         suspctl.simulate(write_experiment(data))
@@ -106,7 +106,7 @@ def test_held_actuators_run_exactly_and_agree_with_rk4(write_experiment, small_d
     path = write_experiment(small_data)
     exact = suspctl.simulate(path)["active"]["bump"]
     rk4 = suspctl.simulate(path, overrides=["simulation.engine=rk4"])["active"]["bump"]
-    assert exact["engine"] == "exact" and rk4["engine"] == "rk4"
-    acc = exact["signals"]["body_acc"]
+    assert exact.engine == "exact" and rk4.engine == "rk4"
+    acc = exact.signals["body_acc"]
     tol = 1e-5 if actuator["type"] == "sampled" else 5e-3
-    assert np.max(np.abs(acc - rk4["signals"]["body_acc"])) < tol * np.max(np.abs(acc))
+    assert np.max(np.abs(acc - rk4.signals["body_acc"])) < tol * np.max(np.abs(acc))

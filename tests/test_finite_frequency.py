@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 import suspctl
-from suspctl.config.limits import Limits
+from conftest import design, law_of
+from suspctl.limits import Limits
 from suspctl.config.loader import load_experiment
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
@@ -26,25 +27,28 @@ LIMITS = Limits(stroke_max=0.1, force_max=2500)
 BAND = (4.0, 8.0)
 K_F = [5033.0, -13155.0, -5329.0, -547.0]
 K_E = [13900.0, 4263.0, -932.0, -400.0]
+TABLE_3_1 = {"rho": 0.9, "eta": 1e4}
+
+
+CAR = QuarterCarSpec(model="quarter_car", preset="sect_2_1", g=9.8)
 
 
 @pytest.fixture(scope="module")
 def plant():
-    car = QuarterCarSpec(model="quarter_car", preset="sect_2_1", g=9.8).build()
-    return car.linear_plant(LIMITS)
+    return CAR.build().linear_plant(LIMITS)
 
 
 def _finite(plant, **kw):
-    return FiniteFrequencyHinfSpec(type="finite_frequency_hinf", **kw).synthesize(plant, LIMITS)
+    return design(FiniteFrequencyHinfSpec(type="finite_frequency_hinf", **{**TABLE_3_1, **kw}), CAR, LIMITS)
 
 
 def _entire(plant, **kw):
-    return EntireFrequencySlackHinfSpec(type="entire_frequency_slack_hinf", **kw).synthesize(
-        plant, LIMITS)
+    return design(EntireFrequencySlackHinfSpec(type="entire_frequency_slack_hinf", **{**TABLE_3_1, **kw}), CAR,
+                  LIMITS)
 
 
 def _loop(plant, artifact):
-    return close_loop(plant, LinearController.from_artifact(artifact["matrices"]))
+    return close_loop(plant, law_of(artifact))
 
 
 @pytest.fixture(scope="module")
@@ -66,30 +70,30 @@ def test_real_form_has_the_eigenvalues_of_the_hermitian_matrix_twice():
 
 
 def test_finite_frequency_design_is_certified_over_its_band(plant, finite):
-    assert finite["status"] == "optimal"
-    assert finite["lmi"]["holds"] and all(v < 0 for v in finite["lmi"]["margins"].values())
+    assert finite.status == "optimal"
+    assert finite.lmi.holds and all(v < 0 for v in finite.lmi.margins.values())
     cl = _loop(plant, finite)
     assert np.max(cl.poles().real) < 0
     achieved = band_norm(cl, "body_acc", BAND, 500)
-    assert achieved["sweep"] <= finite["gamma"] * (1 + 1e-6)
+    assert achieved["sweep"] <= finite.gamma * (1 + 1e-6)
     assert achieved["rel_diff"] < 1e-4
 
 
 def test_entire_frequency_design_is_certified_over_all_frequencies(plant, entire):
-    assert entire["status"] == "optimal" and entire["lmi"]["holds"]
+    assert entire.status == "optimal" and entire.lmi.holds
     cl = _loop(plant, entire)
     assert np.max(cl.poles().real) < 0
-    assert hinf_norm(cl, "body_acc", (1e-2, 1e3), 2000)["slicot"] <= entire["gamma"] * (1 + 1e-6)
-    gammas = [row[2] for row in entire["tables"][0]["rows"] if row[2] is not None]
-    assert entire["gamma"] == pytest.approx(min(gammas))
+    assert hinf_norm(cl, "body_acc", (1e-2, 1e3), 2000)["slicot"] <= entire.gamma * (1 + 1e-6)
+    gammas = [row[2] for row in entire.tables[0].rows if row[2] is not None]
+    assert entire.gamma == pytest.approx(min(gammas))
 
 
 def test_the_inequalities_hold_in_the_original_coordinates(plant):
     """The scaled solution mapped back (F̄ = Tx F̃ Txᵀ, P̄1 = Tx P̃1 Txᵀ, K̄ = su K̃̄ Txᵀ) gives
     (3.15) and (3.26) for the raw plant and the artifact's gain."""
-    spec = FiniteFrequencyHinfSpec(type="finite_frequency_hinf", fixed_gain=K_E)
+    spec = FiniteFrequencyHinfSpec(type="finite_frequency_hinf", fixed_gain=K_E, **TABLE_3_1)
     d = design_data(plant, LIMITS)
-    _, values = spec.solve(d)
+    values = spec.solve(d).values
     F = d.Tx @ values["F"] @ d.Tx.T
     Kb = d.su * values["Kb"] @ d.Tx.T
     Fi = np.linalg.inv(F)
@@ -133,9 +137,9 @@ def test_published_gains_certify_no_better_than_the_optima(plant, finite, entire
     for spec, best, K in ((_finite, finite, K_F), (_finite, finite, K_E),
                           (_entire, entire, K_E)):
         certified = spec(plant, fixed_gain=K)
-        assert certified["status"] == "certified" and certified["lmi"]["holds"]
-        assert certified["gamma"] >= best["gamma"] * (1 - 1e-3)
-        np.testing.assert_array_equal(certified["gain"], [K])
+        assert certified.status == "certified" and certified.lmi.holds
+        assert certified.gamma >= best.gamma * (1 - 1e-3)
+        np.testing.assert_array_equal(certified.gain, [K])
 
 
 def test_finite_frequency_gains_have_the_lower_band_peak(plant, finite):
@@ -147,37 +151,37 @@ def test_finite_frequency_gains_have_the_lower_band_peak(plant, finite):
 
     assert band(K_F) < band(K_E)
     assert band_norm(_loop(plant, finite), "body_acc", BAND, 500)["sweep"] < band(K_E)
-    assert finite["gamma"] < _finite(plant, fixed_gain=K_E)["gamma"]
+    assert finite.gamma < _finite(plant, fixed_gain=K_E).gamma
 
 
 def test_pole_region_variant_keeps_its_poles_and_moderate_gains(plant, finite):
     practical = _finite(plant, pole_region={"max_real": -2.0})
-    assert practical["status"] == "optimal" and practical["lmi"]["holds"]
+    assert practical.status == "optimal" and practical.lmi.holds
     cl = _loop(plant, practical)
     assert np.max(cl.poles().real) < -2.0
     assert np.max(_loop(plant, finite).poles().real) > -2.0  # the region is active
-    assert practical["gamma"] >= finite["gamma"] * (1 - 1e-3)
-    assert np.max(np.abs(practical["gain"])) < 0.2 * np.max(np.abs(finite["gain"]))
-    assert band_norm(cl, "body_acc", BAND, 500)["sweep"] <= practical["gamma"] * (1 + 1e-6)
+    assert practical.gamma >= finite.gamma * (1 - 1e-3)
+    assert np.max(np.abs(practical.gain)) < 0.2 * np.max(np.abs(finite.gain))
+    assert band_norm(cl, "body_acc", BAND, 500)["sweep"] <= practical.gamma * (1 + 1e-6)
 
 
 def test_pole_radius_bounds_the_pole_magnitudes(plant):
     free = _entire(plant, alpha=[0.1])
     a = _entire(plant, alpha=[0.1], pole_region={"radius": 300.0})
-    assert a["status"] == "optimal" and a["lmi"]["holds"]
+    assert a.status == "optimal" and a.lmi.holds
     assert np.max(np.abs(_loop(plant, a).poles())) < 300.0
-    assert a["gamma"] > 1.1 * free["gamma"]  # through the shared F̄ it binds
+    assert a.gamma > 1.1 * free.gamma  # through the shared F̄ it binds
 
 
 def test_scaled_and_unscaled_solves_agree_where_both_succeed(plant):
     for spec in (_finite, _entire):
         kw = {"fixed_gain": K_E} | ({"alpha": [0.1]} if spec is _entire else {})
         scaled, raw = spec(plant, **kw), spec(plant, scale=False, **kw)
-        assert scaled["status"] == "certified"
-        if raw["status"] == "certified":
-            assert raw["gamma"] == pytest.approx(scaled["gamma"], rel=1e-3)
+        assert scaled.status == "certified"
+        if raw.status == "certified":
+            assert raw.gamma == pytest.approx(scaled.gamma, rel=1e-3)
         else:
-            assert raw["status"] == "solver_failed" and raw["lmi"]["message"]
+            assert raw.status == "solver_failed" and raw.lmi.message
 
 
 @pytest.mark.parametrize("spec", [_finite, _entire])
@@ -185,18 +189,18 @@ def test_guaranteeing_the_constraints_for_the_pulse_is_infeasible(plant, spec):
     """The pulse (3.32) carries ‖w‖₂² = 0.025 m²/s: constraints guaranteed for it need
     η ≤ ρ/0.025 = 36."""
     a = spec(plant, eta=36.0)
-    assert a["status"] == "infeasible" and a["matrices"] is None
+    assert a.status == "infeasible" and a.law is None
 
 
 def test_pipeline_stops_on_an_infeasible_design_unless_allowed(write_experiment, small_data):
-    small_data["controllers"]["active"] = {"type": "finite_frequency_hinf", "eta": 10.0}
+    small_data["controllers"]["active"] = {"type": "finite_frequency_hinf", "rho": 0.9, "eta": 10.0}
     with pytest.raises(SynthesisFailed) as e:
         suspctl.evaluate(write_experiment(small_data))
     assert e.value.key == "controllers.active" and "infeasible" in e.value.reason
     small_data["controllers"]["active"]["allow_infeasible"] = True
     metrics = suspctl.evaluate(write_experiment(small_data))
-    assert metrics["controllers"]["active"]["status"] == "infeasible"
-    assert "active" not in metrics["runs"]
+    assert metrics.controllers["active"].status == "infeasible"
+    assert "active" not in metrics.runs
 
 
 def test_the_experiment_file_names_the_book_designs():

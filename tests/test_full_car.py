@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.roads.profile import RoadProfile
 from suspctl.vehicles.full_car import FullCar, FullCarSpec
 from suspctl.vehicles.quarter_car import QuarterCar
@@ -50,7 +50,7 @@ def test_linear_plant_is_7_29():
     Bp = np.vstack([np.zeros((7, 4)), Ei @ F2])
     plant = m.linear_plant(LIMITS)
     assert plant.A == pytest.approx(Ap, rel=1e-12, abs=1e-12)
-    assert plant.E == pytest.approx(Bw, rel=1e-12, abs=1e-12)
+    assert plant.Bw == pytest.approx(Bw, rel=1e-12, abs=1e-12)
     assert plant.B == pytest.approx(Bp, rel=1e-12, abs=1e-12)
     C2 = np.hstack([T, np.zeros((4, 7))])
     strokes = np.vstack([plant.output(f"stroke_{w}").C for w in ("fl", "fr", "rl", "rr")])
@@ -63,7 +63,7 @@ def test_rhs_is_the_linear_plant():
     rng = np.random.default_rng(4)
     x, u, zr, vr = rng.normal(size=14), 1e3 * rng.normal(size=4), rng.normal(size=4), rng.normal(
         size=4)
-    assert m.rhs(0.0, x, u, zr, vr) == pytest.approx(plant.A @ x + plant.B @ u + plant.E @ zr,
+    assert m.rhs(0.0, x, u, zr, vr) == pytest.approx(plant.A @ x + plant.B @ u + plant.Bw @ zr,
                                                      rel=1e-12, abs=1e-9)
 
 

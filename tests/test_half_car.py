@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.roads.profile import RoadProfile
 from suspctl.vehicles.half_car import HalfCar, HalfCarSpec
 from suspctl.vehicles.corners import SineForce
@@ -119,7 +119,7 @@ def test_heave_and_pitch_decouple_into_two_quarter_cars_in_simulation():
     corner_acc = (s["body_acc"] + m.a * s["pitch_acc"], s["body_acc"] - m.b * s["pitch_acc"])
     for q, acc, stroke in zip(quarter_cars(m), corner_acc, (s["stroke_front"], s["stroke_rear"])):
         plant = q.linear_plant(LIMITS)
-        z = solve_ivp(lambda t, x: plant.A @ x + plant.E[:, 0] * road(t)[1], (0.0, duration),
+        z = solve_ivp(lambda t, x: plant.A @ x + plant.Bw[:, 0] * road(t)[1], (0.0, duration),
                       np.zeros(4), **opts).y
         expected_acc = plant.output("body_acc").C @ z
         assert np.max(np.abs(acc - expected_acc[0])) < 1e-5 * np.max(np.abs(expected_acc))
@@ -140,7 +140,7 @@ def test_linear_plant_is_the_central_difference_jacobian_of_rhs():
 
     assert jac("x", 8) == pytest.approx(plant.A, rel=1e-6, abs=1e-4)
     assert jac("u", 2) == pytest.approx(plant.B, rel=1e-6, abs=1e-10)
-    assert jac("w", 4) == pytest.approx(plant.E, rel=1e-6, abs=1e-4)
+    assert jac("w", 4) == pytest.approx(plant.Bw, rel=1e-6, abs=1e-4)
     assert plant.A[1, 1] == pytest.approx(-2 * (1500.0 + 1200.0) / 2 / 1200.0)
 
 
@@ -151,7 +151,7 @@ def test_rhs_with_sin_phi_agrees_with_the_linear_plant_for_small_states():
     for eps in (1e-2, 1e-3):  # the neglected terms (φ³/6, kn·Δy³) are second order
         x, u, w = eps * rng.normal(size=8), 1e4 * eps * rng.normal(size=2), eps * rng.normal(size=4)
         nonlinear = m.rhs(0.0, x, u, w[:2], w[2:])
-        linear = plant.A @ x + plant.B @ u + plant.E @ w
+        linear = plant.A @ x + plant.B @ u + plant.Bw @ w
         assert np.max(np.abs(nonlinear - linear)) < 0.1 * eps**2 * np.max(np.abs(linear))
 
 

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 from scipy.special import lambertw
 
-from suspctl.config.limits import Limits
+from conftest import design, law_of
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation import delay_stability as ds
@@ -23,17 +24,18 @@ from suspctl.vehicles.quarter_car import QuarterCarSpec
 LIMITS = Limits(stroke_max=0.1, force_max=2500)
 K_FINITE = [16985.0, 5127.0, 180.0, -654.0]
 """The book's finite-frequency gain for d = 5 ms (Sect. 6.1.3)."""
-POINT = {"alpha": [10.0], "beta2": [10.0]}
-"""One well-conditioned (α, β2) for the single-point tests."""
+POINT = {"alpha": [10.0], "beta2": [10.0], "delay": 0.005, "rho": 0.01}
+"""One well-conditioned (α, β2) for the single-point tests, Sect. 6.1.3's d and ρ."""
+CAR = QuarterCarSpec(model="quarter_car", preset="sect_2_1", g=9.8)
 
 
 @pytest.fixture(scope="module")
 def plant():
-    return QuarterCarSpec(model="quarter_car", preset="sect_2_1", g=9.8).build().linear_plant(LIMITS)
+    return CAR.build().linear_plant(LIMITS)
 
 
 def _design(plant, **kw):
-    return InputDelayHinfSpec(type="input_delay_hinf", **{**POINT, **kw}).synthesize(plant, LIMITS)
+    return design(InputDelayHinfSpec(type="input_delay_hinf", **{**POINT, **kw}), CAR, LIMITS)
 
 
 @pytest.fixture(scope="module")
@@ -47,14 +49,14 @@ def entire(plant):
 
 
 def _loop(plant, artifact, delay=0.005):
-    return ds.delayed_loop(plant, LinearController.from_artifact(artifact["matrices"]), delay)
+    return ds.delayed_loop(plant, law_of(artifact), delay)
 
 
 @pytest.mark.parametrize("which", ["finite", "entire"])
 def test_every_lmi_holds_in_original_coordinates(which, request):
     a = request.getfixturevalue(which)
-    assert a["status"] == "optimal" and a["lmi"]["holds"]
-    margins = a["lmi"]["margins"]
+    assert a.status == "optimal" and a.lmi.holds
+    margins = a.lmi.margins
     assert all(v < 0 for v in margins.values())
     assert {"stability_6_31", "performance_6_32", "constraint_z2_1_6_33",
             "constraint_z2_2_6_33", "constraint_u_6_34", "P2_positive"} <= set(margins)
@@ -93,39 +95,39 @@ def test_delayed_response_tends_to_the_undelayed_one(plant):
 
 def test_achieved_delay_aware_norms_are_within_gamma(finite, entire, plant):
     band = ds.band_norm(_loop(plant, finite), "body_acc", (4.0, 8.0), 400)
-    assert band["sweep"] <= finite["gamma"] and band["rel_diff"] < 1e-6
+    assert band["sweep"] <= finite.gamma and band["rel_diff"] < 1e-6
     whole = ds.hinf_norm(_loop(plant, entire), "body_acc", (1e-2, 1e3), 400)
-    assert whole["sweep"] <= entire["gamma"] and whole["rel_diff"] < 1e-6
-    assert finite["delay_check"]["achieved_within_gamma"]
+    assert whole["sweep"] <= entire.gamma and whole["rel_diff"] < 1e-6
+    assert finite.extras["delay_check"]["achieved_within_gamma"]
 
 
 def test_published_gain_certifies_a_gamma_no_better_than_our_optimum(finite, plant):
     certified = _design(plant, fixed_gain=K_FINITE)
-    assert certified["status"] == "certified" and certified["lmi"]["holds"]
-    assert certified["gamma"] >= finite["gamma"] * (1 - 1e-3)
-    np.testing.assert_array_equal(certified["gain"], [K_FINITE])
+    assert certified.status == "certified" and certified.lmi.holds
+    assert certified.gamma >= finite.gamma * (1 - 1e-3)
+    np.testing.assert_array_equal(certified.gain, [K_FINITE])
 
 
 def test_search_records_gamma_at_every_scalar(plant):
     a = _design(plant, alpha=[3.0, 10.0], beta2=[3.0, 10.0])
-    tried = a["search"]
+    tried = a.extras["search"]
     assert [(r["alpha"], r["beta2"]) for r in tried] == [(3, 3), (3, 10), (10, 3), (10, 10)]
     assert all(r["gamma"] is not None for r in tried)
-    assert a["gamma"] == pytest.approx(min(r["gamma"] for r in tried))
-    assert a["scalars"]["alpha"] == min(tried, key=lambda r: r["gamma"])["alpha"]
-    assert len(a["tables"][0]["rows"]) == 4
+    assert a.gamma == pytest.approx(min(r["gamma"] for r in tried))
+    assert a.extras["scalars"]["alpha"] == min(tried, key=lambda r: r["gamma"])["alpha"]
+    assert len(a.tables[0].rows) == 4
 
 
 def test_only_the_ratio_of_beta2_to_beta1_matters(finite, plant):
     """Compared at phase 1's optimum: the centring may relax the two by different backoffs."""
     scaled = _design(plant, beta1=10.0, beta2=[100.0])
-    assert scaled["lmi"]["optimum_gamma"] == pytest.approx(finite["lmi"]["optimum_gamma"],
+    assert scaled.lmi.optimum_gamma == pytest.approx(finite.lmi.optimum_gamma,
                                                            rel=1e-3)
 
 
 def test_a_larger_delay_gives_no_smaller_gamma(finite, plant):
-    larger = _design(plant, delay=0.02)["lmi"]["optimum_gamma"]
-    assert larger >= finite["lmi"]["optimum_gamma"] * (1 - 1e-3)
+    larger = _design(plant, delay=0.02).lmi.optimum_gamma
+    assert larger >= finite.lmi.optimum_gamma * (1 - 1e-3)
 
 
 def test_printed_constraints_bind_nothing_in_the_finite_frequency_theorem(finite, plant):
@@ -144,19 +146,33 @@ def test_printed_constraints_bind_nothing_in_the_finite_frequency_theorem(finite
         prog.negative(name, M)
     outcome = prog.solve(v["g"], "CLARABEL")
     assert outcome.status == "optimal"
-    assert np.sqrt(outcome.objective) == pytest.approx(finite["gamma"], rel=1e-3)
+    assert np.sqrt(outcome.objective) == pytest.approx(finite.gamma, rel=1e-3)
     loose = _design(plant, frequency="entire", beta2=[30.0], rho=10.0)
-    assert loose["gamma"] > 1.5 * _design(plant, frequency="entire", beta2=[30.0])["gamma"]
+    assert loose.gamma > 1.5 * _design(plant, frequency="entire", beta2=[30.0]).gamma
 
 
 def test_the_dissipation_inequality_costs_gamma_and_makes_the_constraints_bind(finite, plant):
     repaired = _design(plant, reachable_set="dissipative")
-    assert repaired["lmi"]["holds"] and "dissipation" in repaired["lmi"]["margins"]
-    assert repaired["gamma"] >= finite["gamma"] * (1 - 1e-3)
-    assert _design(plant, reachable_set="dissipative", rho=10.0)["gamma"] > repaired["gamma"]
+    assert repaired.lmi.holds and "dissipation" in repaired.lmi.margins
+    assert repaired.gamma >= finite.gamma * (1 - 1e-3)
+    assert _design(plant, reachable_set="dissipative", rho=10.0).gamma > repaired.gamma
 
 
 def test_entire_frequency_with_the_added_inequality_is_rejected():
     with pytest.raises(ValueError, match="dissipation"):
         InputDelayHinfSpec(type="input_delay_hinf", frequency="entire",
-                           reachable_set="dissipative")
+                           reachable_set="dissipative", delay=0.005, rho=0.01)
+
+
+def test_the_delay_is_given_once_or_the_same_twice():
+    """The design's delay defaults to its delayed actuator's; two different ones are a
+    configuration error."""
+    chain = [{"type": "delayed", "delay": 0.02}]
+    spec = InputDelayHinfSpec.model_validate({"type": "input_delay_hinf", "rho": 0.01,
+                                              "actuator": chain})
+    assert spec.delay == 0.02
+    with pytest.raises(ValueError, match="give it once"):
+        InputDelayHinfSpec.model_validate({"type": "input_delay_hinf", "rho": 0.01,
+                                           "delay": 0.005, "actuator": chain})
+    with pytest.raises(ValueError, match="delayed actuator in the chain"):
+        InputDelayHinfSpec.model_validate({"type": "input_delay_hinf", "rho": 0.01})

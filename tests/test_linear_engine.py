@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.errors import SimulationDiverged
@@ -34,10 +34,10 @@ def test_exact_discretisation_agrees_with_solve_ivp(K):
     t = time_grid(2.0, dt)
     bump = _bump()
     w = bump.profile(t, np.zeros(1)).zdot[:1]
-    z = simulate(cl.A, cl.E, w, dt)
+    z = simulate(cl.A, cl.Bw, w, dt)
 
     def rhs(tt, x):
-        return cl.A @ x + cl.E[:, 0] * bump.profile(np.array([tt]), np.zeros(1)).zdot[0, 0]
+        return cl.A @ x + cl.Bw[:, 0] * bump.profile(np.array([tt]), np.zeros(1)).zdot[0, 0]
 
     ref = solve_ivp(rhs, (0, 2), np.zeros(4), t_eval=t, rtol=1e-11, atol=1e-13, max_step=dt)
     assert np.max(np.abs(z - ref.y)) < 1e-6 * np.max(np.abs(ref.y))
@@ -50,15 +50,15 @@ def test_batch_of_parameter_variants_equals_single_runs():
     masses = np.linspace(250, 450, 7)
     plants = [_car(ms=float(m)).linear_plant(Limits()) for m in masses]
     A = np.stack([p.A for p in plants])
-    E = np.stack([p.E for p in plants])
+    E = np.stack([p.Bw for p in plants])
     batch = simulate(A, E, w, dt)
     for i, p in enumerate(plants):
-        np.testing.assert_allclose(batch[i], simulate(p.A, p.E, w, dt), rtol=0, atol=1e-14)
+        np.testing.assert_allclose(batch[i], simulate(p.A, p.Bw, w, dt), rtol=0, atol=1e-14)
 
 
 def test_zero_input_stays_at_equilibrium():
     p = _car().linear_plant(Limits())
-    z = simulate(p.A, p.E, np.zeros((1, 100)), 1e-3)
+    z = simulate(p.A, p.Bw, np.zeros((1, 100)), 1e-3)
     assert np.all(z == 0)
 
 
@@ -107,7 +107,7 @@ def test_held_feedback_matches_the_rk4_engine_for_sampling_and_delay():
     road = RoadProfile(t, np.zeros((1, t.size)), w)
     law = LinearController.static(K_244)
     for actuator, kw in ((Sampled(0.01), {"hold_steps": 10}), (Delayed(0.005), {"delay_steps": 5})):
-        x, u = simulate_held(plant.A, plant.B, plant.E, K_244, w, dt, **kw)
+        x, u = simulate_held(plant.A, plant.B, plant.Bw, K_244, w, dt, **kw)
         ref = rk4(model, law, road, dt, actuator=actuator)
         scale = np.max(np.abs(ref.x))
         tol = 1e-6 if isinstance(actuator, Sampled) else 2e-3  # delay: held vs interpolated
@@ -119,8 +119,8 @@ def test_held_input_is_piecewise_constant_over_the_period():
     from suspctl.simulation.linear import simulate_held
 
     plant, dt, t, w = _held_problem()
-    _, u = simulate_held(plant.A, plant.B, plant.E, K_244, w, dt, hold_steps=20)
+    _, u = simulate_held(plant.A, plant.B, plant.Bw, K_244, w, dt, hold_steps=20)
     blocks = u[0, : (t.size // 20) * 20].reshape(-1, 20)
     assert np.all(blocks == blocks[:, :1])
-    _, ud = simulate_held(plant.A, plant.B, plant.E, K_244, w, dt, delay_steps=7)
+    _, ud = simulate_held(plant.A, plant.B, plant.Bw, K_244, w, dt, delay_steps=7)
     assert np.all(ud[0, :7] == 0)

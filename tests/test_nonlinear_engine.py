@@ -14,7 +14,7 @@ from suspctl.actuators.faulty import Faulty
 from suspctl.actuators.hydraulic import ElectroHydraulic
 from suspctl.actuators.sampled import Sampled
 from suspctl.actuators.saturated import Saturated
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.errors import ExperimentError, SimulationDiverged
@@ -98,7 +98,7 @@ def test_agrees_with_exact_discretisation_on_a_bump():
     run = simulate(MODEL, StateFeedback(), road, dt)
     cl = close_loop(PLANT, LinearController.static(K))
     w = CAR.disturbance(road)
-    z = simulate_linear(cl.A, cl.E, w, dt)
+    z = simulate_linear(cl.A, cl.Bw, w, dt)
     assert peak_error(run.x, z) < 1e-10
     body_acc = (cl.C["body_acc"] @ z + cl.F["body_acc"] @ w)[0]
     assert peak_error(run.signals["body_acc"], body_acc) < 1e-9
@@ -110,7 +110,7 @@ def test_agrees_with_solve_ivp_on_a_bump():
     road = bump(dt)
     run = simulate(MODEL, StateFeedback(), road, dt)
     Acl = PLANT.A + PLANT.B @ K
-    ref = solve_ivp(lambda t, x: Acl @ x + PLANT.E[:, 0] * bump_velocity(t),
+    ref = solve_ivp(lambda t, x: Acl @ x + PLANT.Bw[:, 0] * bump_velocity(t),
                     (0, road.t[-1]), np.zeros(4), t_eval=road.t, rtol=1e-10, atol=1e-14,
                     max_step=0.01, method="DOP853")
     assert peak_error(run.x, ref.y) < 1e-5
@@ -129,7 +129,7 @@ def _bump_error(dt: float) -> float:
     road = bump(dt)
     run = simulate(MODEL, StateFeedback(), road, dt)
     cl = close_loop(PLANT, LinearController.static(K))
-    return peak_error(run.x, simulate_linear(cl.A, cl.E, CAR.disturbance(road), dt))
+    return peak_error(run.x, simulate_linear(cl.A, cl.Bw, CAR.disturbance(road), dt))
 
 
 @pytest.mark.parametrize("error", [_free_response_error, _bump_error],
@@ -144,7 +144,7 @@ def test_controller_state_is_integrated():
     road = bump(dt)
     c = Integrator()
     run = simulate(MODEL, c, road, dt, x0=X0)
-    A, B, E = PLANT.A, PLANT.B[:, 0], PLANT.E[:, 0]
+    A, B, E = PLANT.A, PLANT.B[:, 0], PLANT.Bw[:, 0]
 
     def f(t, z):
         x, xi = z[:4], z[4]

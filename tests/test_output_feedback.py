@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from suspctl.config.limits import Limits
+from conftest import design as design_of, law_of
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
-from suspctl.controllers.linear import LinearController
 from suspctl.errors import ExperimentError
 from suspctl.evaluation.frequency import band_norm, hinf_norm
 from suspctl.synthesis.lmi import change_of_variables as cov
@@ -21,9 +21,12 @@ BAND = (4.0, 8.0)
 SENSORS = ["stroke", "x3"]
 
 
+def _car(**params):
+    return QuarterCarSpec(model="quarter_car", preset="sect_2_1", g=9.8, params=params)
+
+
 def _plant(**params):
-    spec = QuarterCarSpec(model="quarter_car", preset="sect_2_1", g=9.8, params=params)
-    return spec.build().linear_plant(LIMITS)
+    return _car(**params).build().linear_plant(LIMITS)
 
 
 @pytest.fixture(scope="module")
@@ -33,26 +36,28 @@ def plant():
 
 def _entire(**kw):
     return EntireFrequencyOutputFeedbackSpec(type="entire_frequency_output_feedback",
-                                             measured=SENSORS, force_constraint=False, **kw)
+                                             measured=SENSORS, force_constraint=False,
+                                             rho=0.9, **kw)
 
 
 def _finite(**kw):
     return FiniteFrequencyOutputFeedbackSpec(type="finite_frequency_output_feedback",
-                                             measured=SENSORS, force_constraint=False, **kw)
+                                             measured=SENSORS, force_constraint=False,
+                                             rho=0.9, eta=1e4, **kw)
 
 
 @pytest.fixture(scope="module")
 def entire(plant):
-    return _entire().synthesize(plant, LIMITS)
+    return design_of(_entire(), _car(), LIMITS)
 
 
 @pytest.fixture(scope="module")
 def finite(plant):
-    return _finite().synthesize(plant, LIMITS)
+    return design_of(_finite(), _car(), LIMITS)
 
 
 def _loop(plant, artifact):
-    return close_loop(plant, LinearController.from_artifact(artifact["matrices"]))
+    return close_loop(plant, law_of(artifact))
 
 
 @pytest.mark.parametrize("symmetric", [True, False])
@@ -78,53 +83,53 @@ def test_the_linearised_terms_are_the_closed_loop_under_the_congruence(plant, sy
 
 
 def test_entire_frequency_design_meets_the_norm_theorem_3_8_guarantees(plant, entire):
-    assert entire["status"] == "optimal"
-    assert entire["lmi"]["holds"] and all(m < 0 for m in entire["lmi"]["margins"].values())
-    k = LinearController.from_artifact(entire["matrices"])
+    assert entire.status == "optimal"
+    assert entire.lmi.holds and all(m < 0 for m in entire.lmi.margins.values())
+    k = law_of(entire)
     assert k.n_states == 4 and k.Cy.shape == (2, 4)
     cl = _loop(plant, entire)
     assert np.max(cl.poles().real) < 0
     achieved = hinf_norm(cl, "body_acc", (1e-2, 1e3), 2000)
-    assert achieved["slicot"] <= entire["gamma"] * (1 + 1e-6)
-    assert achieved["slicot"] >= entire["gamma"] * 0.99  # the bound is tight here
+    assert achieved["slicot"] <= entire.gamma * (1 + 1e-6)
+    assert achieved["slicot"] >= entire.gamma * 0.99  # the bound is tight here
 
 
 def test_no_entire_frequency_design_goes_below_the_tire_hop_invariant_point():
     """With ct = 0, z̈s/żr at ω = √(kt/mu) is √(kt·mu)/ms whatever the controller."""
     plant = _plant(ct=0.0)
-    design = _entire().synthesize(plant, LIMITS)
+    design = design_of(_entire(), _car(ct=0.0), LIMITS)
     car = QuarterCarSpec(model="quarter_car", preset="sect_2_1", g=9.8,
                          params={"ct": 0.0}).build()
     invariant = np.sqrt(car.kt * car.mu) / car.ms
     cl = _loop(plant, design)
     w = np.sqrt(car.kt / car.mu)
-    at = cl.C["body_acc"] @ np.linalg.solve(1j * w * np.eye(cl.A.shape[0]) - cl.A, cl.E)
+    at = cl.C["body_acc"] @ np.linalg.solve(1j * w * np.eye(cl.A.shape[0]) - cl.A, cl.Bw)
     assert abs(at[0, 0]) == pytest.approx(invariant, rel=1e-6)
-    assert design["gamma"] >= invariant * (1 - 1e-6)
+    assert design.gamma >= invariant * (1 - 1e-6)
 
 
 def test_finite_frequency_design_is_certified_over_its_band(plant, finite):
-    assert finite["status"] == "optimal" and finite["gamma_norm"] == "band"
-    assert finite["lmi"]["holds"] and all(m < 0 for m in finite["lmi"]["margins"].values())
+    assert finite.status == "optimal" and finite.bound.norm == "band"
+    assert finite.lmi.holds and all(m < 0 for m in finite.lmi.margins.values())
     cl = _loop(plant, finite)
     assert np.max(cl.poles().real) < 0
     achieved = band_norm(cl, "body_acc", BAND, 500)
-    assert achieved["sweep"] <= finite["gamma"] * (1 + 1e-6)
+    assert achieved["sweep"] <= finite.gamma * (1 + 1e-6)
     entire_norm = hinf_norm(cl, "body_acc", (1e-2, 1e3), 2000)["slicot"]
     assert achieved["sweep"] < entire_norm  # the band, not the whole axis, is attenuated
 
 
 def test_the_artifact_names_the_sensors_and_the_controller(plant, finite):
-    np.testing.assert_array_equal(finite["sensors"]["C"], [[1, 0, 0, 0], [0, 0, 1, 0]])
-    assert finite["gain"] is None
-    np.testing.assert_array_equal(finite["controller_3_36"]["D_K"], finite["matrices"]["Dc"])
+    np.testing.assert_array_equal(finite.extras["sensors"]["C"], [[1, 0, 0, 0], [0, 0, 1, 0]])
+    assert finite.gain is None
+    np.testing.assert_array_equal(finite.extras["controller_3_36"]["D_K"], finite.law.parameters["Dc"])
 
 
 @pytest.mark.parametrize("name, reason", [("wheel_speed", "neither a state"),
                                           ("force", "reads the force or the road")])
 def test_a_sensor_must_be_a_state_or_a_state_output(plant, name, reason):
     spec = EntireFrequencyOutputFeedbackSpec(type="entire_frequency_output_feedback",
-                                             measured=["stroke", name])
+                                             measured=["stroke", name], rho=0.9)
     with pytest.raises(ExperimentError, match=reason) as info:
-        spec.synthesize(plant, LIMITS)
+        design_of(spec, _car(), LIMITS)
     assert info.value.key == "measured.1"

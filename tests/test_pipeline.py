@@ -63,6 +63,15 @@ def test_set_recomputes_exactly_the_dependent_stages(small_file, override, recom
     assert {k for k, v in stages.items() if v == "computed"} == recomputed
 
 
+def test_a_new_label_reaches_metrics_and_html_on_a_warm_cache(small_file):
+    assert _run("run", str(small_file)).exit_code == 0
+    result = _run("run", str(small_file), "--set", "controllers.active.label=Renamed")
+    assert result.exit_code == 0
+    m = json.loads(Path("reports/small/metrics.json").read_text())
+    assert m["controllers"]["active"]["label"] == "Renamed"
+    assert "Renamed" in Path("reports/small/index.html").read_text()
+
+
 def test_vehicle_parameter_recomputes_everything(small_file):
     _run("run", str(small_file))
     stages = _stages(_run("run", str(small_file), "--set", "vehicle.params.ms=400").stderr)
@@ -75,7 +84,7 @@ def test_stage_commands_and_force(small_file):
     result = _run("simulate", str(small_file))
     assert _stages(result.stderr)["synthesize active"] == "cached"
     result = _run("evaluate", str(small_file))
-    assert "RMS body acc" in result.stdout
+    assert "RMS z̈ (m/s²)" in result.stdout
     assert _stages(result.stderr)["simulate active × road"] == "cached"
     result = _run("evaluate", str(small_file), "--force")
     assert set(_stages(result.stderr).values()) == {"computed"}
@@ -139,11 +148,11 @@ def test_published_rows_are_paired_with_reproduced(write_experiment, small_data)
         {"quantity": "runs.passive.bump.stroke.peak_ratio", "value": 10.0},
     ]
     metrics = suspctl.evaluate(write_experiment(small_data))
-    first, second = metrics["comparisons"]
-    assert first["status"] == "reproduced" and first["rel_diff"] < 0.01
-    assert second["status"] == "not reproduced"
-    assert second["reproduced"] == pytest.approx(
-        metrics["runs"]["passive"]["bump"]["stroke"]["peak_ratio"])
+    first, second = metrics.comparisons
+    assert first.status == "reproduced" and first.rel_diff < 0.01
+    assert second.status == "not reproduced"
+    assert second.reproduced == pytest.approx(
+        metrics.runs["passive"]["bump"]["stroke"]["peak_ratio"])
 
 
 def test_derived_ratio_of_two_metrics(write_experiment, small_data):
@@ -152,10 +161,10 @@ def test_derived_ratio_of_two_metrics(write_experiment, small_data):
          "denominator": "runs.active.road.force.force_stroke_mean", "note": "test"}]
     small_data["published"] = [{"quantity": "derived.delta.value", "value": 1.0}]
     metrics = suspctl.evaluate(write_experiment(small_data))
-    d = metrics["derived"]["delta"]
-    bump = metrics["runs"]["active"]["bump"]["force"]["force_stroke_mean"]
-    assert d["value"] == pytest.approx(bump / d["denominator"])
-    assert metrics["comparisons"][0]["reproduced"] == pytest.approx(d["value"])
+    d = metrics.derived["delta"]
+    bump = metrics.runs["active"]["bump"]["force"]["force_stroke_mean"]
+    assert d.value == pytest.approx(bump / d.denominator)
+    assert metrics.comparisons[0].reproduced == pytest.approx(d.value)
     small_data["evaluation"]["derived"][0]["denominator"] = "runs.nothing"
     with pytest.raises(ExperimentError) as e:
         suspctl.evaluate(write_experiment(small_data))
@@ -190,9 +199,9 @@ def test_diverging_simulation_is_one_clear_error(write_experiment, small_data, t
 
 def test_python_api_runs_the_stages(small_file):
     designs = suspctl.synthesize(small_file)
-    assert designs["passive"]["status"] == "not_applicable"
+    assert designs["passive"].status == "not_applicable"
     runs = suspctl.simulate(small_file, overrides=["simulation.dt=0.001"])
-    assert runs["active"]["bump"]["t"][1] == pytest.approx(0.001)
+    assert runs["active"]["bump"].t[1] == pytest.approx(0.001)
     folder = suspctl.report(small_file, out="api_report")
     assert (folder / "metrics.json").exists()
 

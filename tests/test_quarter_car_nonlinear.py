@@ -9,7 +9,7 @@ import pytest
 from pydantic import ValidationError
 from scipy.integrate import solve_ivp
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.roads.profile import RoadProfile
 from suspctl.vehicles.corners import SineForce
 from suspctl.vehicles.quarter_car import QuarterCar
@@ -91,7 +91,7 @@ def test_agrees_with_the_linear_quarter_car_when_kn1_is_0_and_be_equals_bc():
         xd = model.rhs(0.0, [zs, vs, zu, vu], [u], [zr], [vr])
         # (2.1) in x1 = zs − zu, x2 = zu − zr, x3 = żs, x4 = żu, w = żr
         x = np.array([zs - zu, zu - zr, vs, vu])
-        expected = linear.A @ x + linear.B[:, 0] * u + linear.E[:, 0] * vr
+        expected = linear.A @ x + linear.B[:, 0] * u + linear.Bw[:, 0] * vr
         assert [xd[0] - xd[2], xd[2] - vr, xd[1], xd[3]] == pytest.approx(expected, rel=1e-12,
                                                                            abs=1e-12)
         acc = linear.output("body_acc")
@@ -115,7 +115,7 @@ def test_linear_plant_is_the_central_difference_jacobian_of_rhs():
                              (f(np.zeros(4), 0, 0, h) - f(np.zeros(4), 0, 0, -h)) / (2 * h)])
     assert jac_x == pytest.approx(plant.A, rel=1e-6, abs=1e-6)
     assert jac_u == pytest.approx(plant.B[:, 0], rel=1e-6)
-    assert jac_w == pytest.approx(plant.E, rel=1e-6, abs=1e-6)
+    assert jac_w == pytest.approx(plant.Bw, rel=1e-6, abs=1e-6)
     assert plant.A[1, 1] == pytest.approx(-(8.0 + 7.0) / 2 / 2.45)
 
 

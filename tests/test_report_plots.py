@@ -48,7 +48,7 @@ def gamma_series(controllers, label="sweep") -> dict:
 
 def test_one_point_per_controller_skips_missing_values():
     resolved = resolve_plot(METRICS, plot(series=[gamma_series(["h5", "h10", "h15"])]), [],
-                            "exp.yaml", "report.plots.0")
+                            "report.plots.0")
     (line,) = resolved.lines
     np.testing.assert_array_equal(line.x, [0.005, 0.015])
     np.testing.assert_array_equal(line.y, [8.4, 9.8])
@@ -60,31 +60,31 @@ def test_one_point_per_controller_skips_missing_values():
 def test_a_line_per_controller_with_wildcards_skips_infeasible_designs():
     series = {"per_controller": ["ld", "cg"], "label": "{label}, K3",
               "x": "controllers.{c}.lmi.check.load", "y": "controllers.{c}.lmi.check.gain.*.0.2"}
-    resolved = resolve_plot(METRICS, plot(series=[series]), [], None, "report.plots.0")
+    resolved = resolve_plot(METRICS, plot(series=[series]), [], "report.plots.0")
     (line,) = resolved.lines
     assert line.label == "Load-dependent, K3"
     np.testing.assert_array_equal(line.y, [3.0, 6.0, 9.0])
     assert "cg (infeasible)" in resolved.caption
     h2 = {**series, "y": "controllers.{c}.lmi.check.h2", "per_controller": ["ld"]}
-    (line,) = resolve_plot(METRICS, plot(series=[h2]), [], None, "k").lines
+    (line,) = resolve_plot(METRICS, plot(series=[h2]), [], "k").lines
     np.testing.assert_array_equal(line.x, [-64.0, 0.0])  # the None at λ = 64 is dropped
 
 
 def test_a_usable_design_missing_the_path_is_an_error_naming_the_key():
     series = [gamma_series(["h5"]), gamma_series(["h15"]) | {"y": "controllers.{c}.gama"}]
     with pytest.raises(ExperimentError) as e:
-        resolve_plot(METRICS, plot(series=series), [], "exp.yaml", "report.plots.3")
-    assert e.value.file == "exp.yaml" and e.value.key == "report.plots.3.series.1.y"
+        resolve_plot(METRICS, plot(series=series), [], "report.plots.3")
+    assert e.value.key == "report.plots.3.series.1.y"
     assert "'controllers.h15.gama'" in e.value.reason and "'gama'" in e.value.reason
     with pytest.raises(ExperimentError, match="no controller 'h99'") as e:
-        resolve_plot(METRICS, plot(series=[gamma_series(["h99"])]), [], None, "report.plots.0")
+        resolve_plot(METRICS, plot(series=[gamma_series(["h99"])]), [], "report.plots.0")
     assert e.value.key == "report.plots.0.series.0.controllers"
     mismatch = {"x": "controllers.ld.lmi.check.load", "y": "controllers.ld.lmi.check.gain"}
     with pytest.raises(ExperimentError, match="x has 3 values, y 9"):
-        resolve_plot(METRICS, plot(series=[mismatch]), [], None, "k")
+        resolve_plot(METRICS, plot(series=[mismatch]), [], "k")
     with pytest.raises(ExperimentError, match="is not a number"):
         resolve_plot(METRICS, plot(series=[{"x": "controllers.h5.design.period",
-                                            "y": "controllers.h5.label"}]), [], None, "k")
+                                            "y": "controllers.h5.label"}]), [], "k")
 
 
 def test_published_values_are_overlaid_where_a_point_reads_their_quantity():
@@ -92,11 +92,11 @@ def test_published_values_are_overlaid_where_a_point_reads_their_quantity():
             PublishedValue(quantity="controllers.h10.gamma", value=8.6758),
             PublishedValue(quantity="controllers.ld.gamma", value=2.7256)]
     spec = plot(series=[gamma_series(["h5", "h10", "h15"])], published=True)
-    resolved = resolve_plot(METRICS, spec, book, None, "report.plots.0")
+    resolved = resolve_plot(METRICS, spec, book, "report.plots.0")
     assert resolved.published == [(0.015, 9.7879)]  # h10 has no point to mark
     assert "Markers 'published': the book's values (Table 6.2)" in resolved.caption
     with pytest.raises(ExperimentError) as e:
-        resolve_plot(METRICS, plot(series=[gamma_series(["h5"])], published=True), book, None,
+        resolve_plot(METRICS, plot(series=[gamma_series(["h5"])], published=True), book,
                      "report.plots.0")
     assert e.value.key == "report.plots.0.published"
 
@@ -105,11 +105,11 @@ def test_png_is_byte_reproducible_and_depends_on_the_data():
     spec = plot(series=[gamma_series(["h5", "h15"])], published=True, x_lines=[0.01],
                 y_lines=[9.0], x_label="h (s)", y_label="γmin")
     book = [PublishedValue(quantity="controllers.h5.gamma", value=8.3651)]
-    first = figures.metric_plot(resolve_plot(METRICS, spec, book, None, "k"))
+    first = figures.metric_plot(resolve_plot(METRICS, spec, book, "k"))
     assert first.startswith(b"\x89PNG")
-    assert figures.metric_plot(resolve_plot(METRICS, spec, book, None, "k")) == first
+    assert figures.metric_plot(resolve_plot(METRICS, spec, book, "k")) == first
     scatter = spec.model_copy(update={"kind": "scatter"})
-    assert figures.metric_plot(resolve_plot(METRICS, scatter, book, None, "k")) != first
+    assert figures.metric_plot(resolve_plot(METRICS, scatter, book, "k")) != first
 
 
 @pytest.mark.parametrize("mutate, key, reason", [
@@ -174,8 +174,8 @@ def test_report_draws_the_plot_and_a_bad_path_leaves_cache_and_report(write_expe
 @pytest.mark.parametrize("cls", [LoadDependentH2Spec, ConstantGainH2Spec])
 def test_load_range_check_records_the_gain_and_poles_at_each_load(cls):
     a = design(cls, 64, check_points=5)
-    law = LoadDependentGain.from_artifact(a["load_dependent"])
-    check = a["lmi"]["over_load_range"]
+    law = LoadDependentGain.stored(a.law.parameters)
+    check = a.lmi.checks["over_load_range"]
     np.testing.assert_array_equal(check["load"], [-64, -32, 0, 32, 64])
     assert len(check["gain"]) == len(check["poles_real"]) == len(check["poles_imag"]) == 5
     for lam, K, re, im in zip(check["load"], check["gain"], check["poles_real"],

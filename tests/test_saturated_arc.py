@@ -30,24 +30,27 @@ def test_saturated_loops_keep_the_force_limit_and_the_unconstrained_one_does_not
     runs = suspctl.simulate(write_experiment(experiment(1.5, ("s1", "s2", "s3"))))
     for c in ("s1", "s2"):
         run = runs[c]["bump"]
-        assert np.abs(run["applied"]).max() <= 1500 + 1e-9
-        assert np.abs(run["commanded"]).max() > 1500  # they do saturate
-    assert np.abs(runs["s3"]["bump"]["applied"]).max() > 1500
+        assert np.abs(run.applied).max() <= 1500 + 1e-9
+        assert np.abs(run.commanded).max() > 1500  # they do saturate
+    assert np.abs(runs["s3"]["bump"].applied).max() > 1500
 
 
 def test_unconstrained_command_at_t0_is_that_of_fig_5_4(write_experiment):
     """ε = 250 is chosen so that the S3 heave command starts at about −6e4 N (Fig. 5.4)."""
     run = suspctl.simulate(write_experiment(experiment(0.1, ("s3",))))["s3"]["bump"]
-    uz = run["commanded"][0, 0] + run["commanded"][1, 0]
+    uz = run.commanded[0, 0] + run.commanded[1, 0]
     assert uz == pytest.approx(-6.0e4, rel=0.02)
 
 
 def test_without_saturation_the_compensator_is_idle(write_experiment):
     """Theorem 5.3, Case 1: Δu = 0 leaves the law of Lemma 5.2."""
     data = experiment(1.5, ("s3",))
-    data["controllers"]["with_aw"] = {**data["controllers"]["s3"], "anti_windup": True}
+    s1 = yaml.safe_load(EXPERIMENT.read_text())["controllers"]["s1"]
+    compensator = {k: s1[k] for k in ("ko", "kl", "m", "c_minus", "c_plus")}
+    data["controllers"]["with_aw"] = {**data["controllers"]["s3"], "anti_windup": True,
+                                      **compensator}
     runs = suspctl.simulate(write_experiment(data))
-    np.testing.assert_allclose(runs["with_aw"]["bump"]["state"], runs["s3"]["bump"]["state"],
+    np.testing.assert_allclose(runs["with_aw"]["bump"].state, runs["s3"]["bump"].state,
                                rtol=0, atol=1e-12)
 
 
@@ -57,7 +60,7 @@ def test_anti_windup_reduces_the_overshoot_of_the_tracking_errors(write_experime
     runs = suspctl.simulate(write_experiment(experiment(2.0, ("s1", "s2"))))
     under = {}
     for c in ("s1", "s2"):
-        x = runs[c]["bump"]["state"]
+        x = runs[c]["bump"].state
         e1 = x[0] - (A * x[6] + B * x[4]) / (A + B)
         under[c] = (-e1.min(), -x[2].min())
     assert under["s1"][0] < 0.6 * under["s2"][0]
@@ -78,8 +81,9 @@ def test_projection_keeps_the_estimates_in_their_bounds_at_every_step(write_expe
     bounds, the law's estimates stay inside at every step, and an RK4 overshoot of the
     integrator state is below 1 % of the set's width within 20 ms (1e-9 within 50 ms)."""
     runs = suspctl.simulate(write_experiment(experiment(2.0, ("s2",))))
-    rho = runs["s2"]["bump"]["controller_state"][:2]
-    spec = SaturatedArcSpec(type="saturated_arc")
+    rho = runs["s2"]["bump"].controller_state[:2]
+    spec = SaturatedArcSpec.model_validate(
+        yaml.safe_load(EXPERIMENT.read_text())["controllers"]["s2"])
     lower = np.array([1 / spec.mass.range[1], 1 / spec.inertia.range[1]])[:, None]
     upper = np.array([1 / spec.mass.range[0], 1 / spec.inertia.range[0]])[:, None]
     theta = Projection(lower, upper).estimate(rho)
@@ -101,8 +105,18 @@ def _longest_run(flags: np.ndarray) -> int:
 
 
 def test_ka_must_stay_below_the_velocity_gains():
-    with pytest.raises(ValidationError):
-        SaturatedArcSpec(type="saturated_arc", ka=40.0)
+    s2 = yaml.safe_load(EXPERIMENT.read_text())["controllers"]["s2"]
+    SaturatedArcSpec.model_validate(s2)
+    with pytest.raises(ValidationError, match="ka < k2"):
+        SaturatedArcSpec.model_validate({**s2, "ka": 40.0})
+
+
+def test_the_compensator_parameters_go_with_the_compensator():
+    controllers = yaml.safe_load(EXPERIMENT.read_text())["controllers"]
+    with pytest.raises(ValidationError, match="ko is required"):
+        SaturatedArcSpec.model_validate({**controllers["s2"], "anti_windup": True})
+    with pytest.raises(ValidationError, match="belongs to the anti-windup"):
+        SaturatedArcSpec.model_validate({**controllers["s1"], "anti_windup": False})
 
 
 def test_halving_the_step_changes_the_rms_by_less_than_half_a_percent(write_experiment):
@@ -112,5 +126,5 @@ def test_halving_the_step_changes_the_rms_by_less_than_half_a_percent(write_expe
     data["simulation"]["dt"] = 0.0005
     fine = suspctl.evaluate(write_experiment(data, "fine.yaml"))
     for signal in ("body_acc", "pitch_acc", "heave", "pitch", "force_front", "force_rear"):
-        a, b = (m["runs"]["s1"]["bump"][signal]["rms"] for m in (coarse, fine))
+        a, b = (m.runs["s1"]["bump"][signal]["rms"] for m in (coarse, fine))
         assert abs(a - b) < 0.005 * b, (signal, a, b)

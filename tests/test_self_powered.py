@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.self_powered import (BRAKE, DRIVE, MODES, REGENERATION, Mode, classify,
@@ -69,7 +69,7 @@ def test_criterion_is_the_mean_source_power_of_a_long_random_road(plant, motor):
     dt = 2e-3
     profile = road.profile(time_grid(road.duration, dt), np.zeros(1))
     cl = close_loop(plant, K_2_44)
-    z = simulate(cl.A, cl.E, profile.zdot, dt)
+    z = simulate(cl.A, cl.Bw, profile.zdot, dt)
     i = (cl.C["force"] @ z)[0] / ki
     v = (cl.C["stroke_velocity"] @ z)[0]
     mean_power = np.mean(R * i**2 + ki * v * i)

@@ -57,8 +57,9 @@ class Circuit(NamedTuple):
 
 @dataclass(frozen=True)
 class RegenerativeMotor:
-    stroke_velocity: Callable[[np.ndarray], np.ndarray]
-    """Plant state x (n,) → v across each motor (n_motors,) (m/s)."""
+    stroke_velocity: Callable[[np.ndarray], np.ndarray] | None
+    """Plant state x (n,) → v across each motor (n_motors,) (m/s); None for the circuit
+    alone (the energy account of a finished run)."""
     resistance: float
     """Armature resistance R (Ω)."""
     force_constant: float

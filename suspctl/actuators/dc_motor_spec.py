@@ -5,20 +5,22 @@ come from stated in the experiment file."""
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
-from pydantic import Field
 
+from suspctl.actuators.capabilities import DrawnStates, LoopMetrics, RunAccount
 from suspctl.actuators.dc_motor import RegenerativeMotor
-from suspctl.config.base import NonNegative, Positive, Section
-from suspctl.config.limits import Limits
+from suspctl.actuators.spec import ActuatorSpec
+from suspctl.limits import Limits
+from suspctl.section import NonNegative, Positive
 from suspctl.evaluation.self_powered import (criterion, iso_road_psd, run_energy, sign_map,
                                              white_noise_criterion)
 from suspctl.roads.iso8608 import Iso8608Spec
+from suspctl.vehicles.signals import Kind
 
 
-class DCMotorRegenerativeSpec(Section):
+class DCMotorRegenerativeSpec(ActuatorSpec, LoopMetrics, RunAccount, DrawnStates):
     type: Literal["dc_motor_regenerative"]
     resistance: Positive
     """Armature resistance R (Ω)."""
@@ -28,27 +30,31 @@ class DCMotorRegenerativeSpec(Section):
     """Storage capacitor C (F)."""
     initial_voltage: NonNegative
     """Capacitor voltage ec(0) (V)."""
-    stroke_velocity: list[float] | list[list[float]] = Field(default=[0.0, 0.0, 1.0, -1.0],
-                                                             min_length=1)
-    """v = S·x across each motor from the plant state x (one row per motor); the default is
-    the quarter car's x3 − x4 = żs − żu."""
 
-    def build(self, limits: Limits) -> RegenerativeMotor:
-        S = np.atleast_2d(np.asarray(self.stroke_velocity, dtype=float))
-        return RegenerativeMotor(lambda x: S @ x, self.resistance, self.force_constant,
+    metrics_title: ClassVar[str] = "the self-powered criterion (8.11)–(8.13)"
+    account_title: ClassVar[str] = "energy through the regeneration circuit"
+    states_caption: ClassVar[str] = "the capacitor voltage of the regeneration circuit"
+
+    def build(self, limits: Limits, model) -> RegenerativeMotor:
+        """One motor per actuator of ``model``, across its stroke velocity."""
+        return self._motor(model.stroke_velocity)
+
+    def _motor(self, stroke_velocity) -> RegenerativeMotor:
+        return RegenerativeMotor(stroke_velocity, self.resistance, self.force_constant,
                                  self.capacitance, self.initial_voltage)
 
-    def run_metrics(self, run: dict, limits: Limits, dt: float) -> dict:
+    def run_metrics(self, run, signals: dict, limits: Limits, dt: float) -> dict:
         """The run's energy account through the circuit (capacitor work W_C of (8.26),
         heat, mechanical work, time per mode of Table 8.1)."""
-        S = np.atleast_2d(np.asarray(self.stroke_velocity, dtype=float))
-        return run_energy(self.build(limits), run["actuator_state"], run["commanded"],
-                          S @ run["state"], dt)
+        velocity = np.vstack([run.signals[s.velocity] for s in signals.values()
+                              if s.kind is Kind.FORCE])
+        return run_energy(self._motor(None), run.actuator_state, run.commanded,
+                          velocity, dt)
 
-    def state_signals(self, run: dict) -> dict[str, np.ndarray]:
-        """What the report draws of the circuit: the capacitor voltage of each motor (V)."""
-        n = np.atleast_2d(run["commanded"]).shape[0]
-        return {f"capacitor voltage ec{i + 1 if n > 1 else ''} (V)": run["actuator_state"][i]
+    def state_signals(self, run) -> dict[str, np.ndarray]:
+        """The capacitor voltage of each motor (V)."""
+        n = np.atleast_2d(run.commanded).shape[0]
+        return {f"capacitor voltage ec{i + 1 if n > 1 else ''} (V)": run.actuator_state[i]
                 for i in range(n)}
 
     def loop_metrics(self, cl, inputs: dict, plant, law) -> dict:

@@ -1,4 +1,4 @@
-"""Input delay (Sect. 6.1): u(t) = commanded(t − d), e.g. ẋ = A x + B K x(t − d) + B1 w.
+"""Input delay (Sect. 6.1): u(t) = commanded(t − d), e.g. ẋ = A x + B K x(t − d) + Bw w.
 
 The run keeps the command of every step (the controller's output at t[k], the first
 Runge–Kutta stage); between steps it is interpolated linearly, as the road is, so the
@@ -10,11 +10,18 @@ stages at t[k] + dt/2 read the mean of two stored commands. d must be a whole nu
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar, Literal
 
 import numpy as np
 
+from suspctl.actuators.capabilities import HeldInput, LoopCertificate, LoopResponse
 from suspctl.actuators.grid import whole_steps
 from suspctl.actuators.protocol import Stateless
+from suspctl.actuators.spec import ActuatorSpec
+from suspctl.evaluation.delay_stability import certify_delayed, delayed_loop
+from suspctl.evaluation.delay_stability import response as delayed_response
+from suspctl.limits import Limits
+from suspctl.section import Positive
 
 
 @dataclass(frozen=True)
@@ -45,3 +52,27 @@ class _DelayLine(Stateless):
         before = self.history[self.k]
         f = (t - self.t[self.k]) / self.dt
         return before + f * (self.history[self.k + 1] - before) if f else before
+
+
+class DelayedSpec(ActuatorSpec, LoopCertificate, LoopResponse, HeldInput):
+    type: Literal["delayed"]
+    delay: Positive
+    """Input delay d (s), Sect. 6.1; a whole number of simulation steps."""
+
+    certificate_title: ClassVar[str] = "the delayed loop's certificate"
+
+    def build(self, limits: Limits, model=None) -> Delayed:
+        return Delayed(self.delay)
+
+    def loop_certificate(self, plant, law, gamma: float | None, bound) -> dict:
+        """The loop ẋ = A x + B K x(t − d): rightmost roots two ways (spectral and Padé),
+        the entire and band norms with the delay, and the norm γ bounds against γ."""
+        band = tuple(bound.band_hz) if bound is not None and bound.norm == "band" else None
+        return certify_delayed(delayed_loop(plant, law, self.delay), gamma, band)
+
+    def loop_response(self, plant, law, output: str, f_hz):
+        """G(j2πf) of w → output with the delay in the loop."""
+        return delayed_response(delayed_loop(plant, law, self.delay), output, f_hz)
+
+    def held_steps(self, dt: float) -> dict[str, int]:
+        return {"delay_steps": whole_steps(self.delay, np.array([0.0, dt]), "input delay d")}

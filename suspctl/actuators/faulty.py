@@ -9,10 +9,15 @@ after its time, so it never switches inside a Runge–Kutta step.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Annotated, Literal
 
 import numpy as np
+from pydantic import Field
 
 from suspctl.actuators.protocol import Stateless
+from suspctl.actuators.spec import ActuatorSpec
+from suspctl.limits import Limits
+from suspctl.section import NonNegative
 
 
 @dataclass(frozen=True)
@@ -45,3 +50,23 @@ class _Fault(Stateless):
     def applied(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                 x: np.ndarray) -> np.ndarray:
         return self.gain * commanded + self.offset if self.on else commanded
+
+
+Effectiveness = Annotated[float, Field(gt=0, le=1)]
+
+
+class FaultySpec(ActuatorSpec):
+    type: Literal["faulty"]
+    time: NonNegative
+    """Fault time (s)."""
+    effectiveness: Effectiveness | list[Effectiveness] = 1.0
+    """ηi of (6.74): remaining effectiveness."""
+    stuck: bool | list[bool] = False
+    """σi of (6.74): the actuator delivers stuck_value whatever is commanded."""
+    stuck_value: float | list[float] = 0.0
+
+    def build(self, limits: Limits, model=None) -> Faulty:
+        def t(v):
+            return tuple(v) if isinstance(v, list) else v
+
+        return Faulty(self.time, t(self.effectiveness), t(self.stuck), t(self.stuck_value))

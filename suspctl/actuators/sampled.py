@@ -8,11 +8,17 @@ held value is constant over every step (Runge–Kutta integrates it exactly).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar, Literal
 
 import numpy as np
 
+from suspctl.actuators.capabilities import HeldInput, LoopCertificate
 from suspctl.actuators.grid import whole_steps
 from suspctl.actuators.protocol import Stateless
+from suspctl.actuators.spec import ActuatorSpec
+from suspctl.evaluation.sampled_stability import sampled_certificate
+from suspctl.limits import Limits
+from suspctl.section import Positive
 
 
 @dataclass(frozen=True)
@@ -37,3 +43,22 @@ class _Hold(Stateless):
     def applied(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                 x: np.ndarray) -> np.ndarray:
         return self.held
+
+
+class SampledSpec(ActuatorSpec, LoopCertificate, HeldInput):
+    type: Literal["sampled"]
+    period: Positive
+    """Sampling period h (s) of the zero-order hold, Sect. 6.2."""
+
+    certificate_title: ClassVar[str] = "the sampled loop's certificate"
+
+    def build(self, limits: Limits, model=None) -> Sampled:
+        return Sampled(self.period)
+
+    def loop_certificate(self, plant, law, gamma: float | None, bound) -> dict:
+        """The true sampled loop: spectral radius of Φ(h) + Γ(h)K (also for every shorter
+        constant period) and a lower bound of its L2 gain against γ."""
+        return sampled_certificate(plant, law.Dc, self.period, gamma)
+
+    def held_steps(self, dt: float) -> dict[str, int]:
+        return {"hold_steps": whole_steps(self.period, np.array([0.0, dt]), "sample period h")}

@@ -4,10 +4,15 @@ is what the anti-windup filters (5.10)–(5.12) see."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from suspctl.actuators.protocol import Memoryless, Stateless
+from suspctl.actuators.spec import ActuatorSpec
+from suspctl.errors import ExperimentError
+from suspctl.limits import Limits
+from suspctl.section import Positive
 
 
 @dataclass(frozen=True)
@@ -23,3 +28,15 @@ class Saturated(Memoryless, Stateless):
                 x: np.ndarray) -> np.ndarray:
         umax = np.asarray(self.umax, dtype=float)
         return np.clip(commanded, -umax, umax)
+
+
+class SaturatedSpec(ActuatorSpec):
+    type: Literal["saturated"]
+    force_max: Positive | list[Positive] | None = None
+    """Limit per actuator (N); default ``limits.force_max``."""
+
+    def build(self, limits: Limits, model=None) -> Saturated:
+        umax = self.force_max if self.force_max is not None else limits.force_max
+        if umax is None:
+            raise ExperimentError("give force_max here or limits.force_max", key="force_max")
+        return Saturated(tuple(umax) if isinstance(umax, list) else umax)

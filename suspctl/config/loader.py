@@ -12,6 +12,7 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
+from suspctl import tree
 from suspctl.config.schema import Experiment
 from suspctl.errors import ExperimentError
 
@@ -58,24 +59,11 @@ def apply_overrides(data: dict, overrides: list[str], file: str) -> dict:
         except yaml.YAMLError:
             raise ExperimentError(f"--set value {raw!r} is not valid YAML", file=file,
                                   key=path) from None
-        node: Any = data
-        keys = path.split(".")
-        for i, k in enumerate(keys[:-1]):
-            if isinstance(node, list) and k.isdigit() and int(k) < len(node):
-                node = node[int(k)]
-                continue
-            if not isinstance(node, dict):
-                raise ExperimentError("--set path goes through a value that is not a mapping",
-                                      file=file, key=".".join(keys[: i + 1]))
-            node = node.setdefault(k, {})
-        last = keys[-1]
-        if isinstance(node, list) and last.isdigit() and int(last) < len(node):
-            node[int(last)] = value
-        elif isinstance(node, dict):
-            node[last] = value
-        else:
+        try:
+            tree.put(data, path, value)
+        except tree.PathError as e:
             raise ExperimentError("--set path goes through a value that is not a mapping",
-                                  file=file, key=path)
+                                  file=file, key=e.prefix) from None
     return data
 
 

@@ -2,21 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, field_validator, model_validator
 
-from suspctl.config.base import Name, Positive, Section
-from suspctl.config.limits import Limits
-from suspctl.roads.specs import InputSpec
-from suspctl.synthesis.specs import AnyControllerSpec
-from suspctl.vehicles.full_car import FullCarSpec
-from suspctl.vehicles.half_car import HalfCarSpec
-from suspctl.vehicles.quarter_car import QuarterCarSpec
-from suspctl.vehicles.quarter_car_nonlinear import QuarterCarNonlinearSpec
-
-VehicleSpec = Annotated[Union[QuarterCarSpec, QuarterCarNonlinearSpec, HalfCarSpec, FullCarSpec],
-                        Field(discriminator="model")]
+from suspctl.limits import Limits
+from suspctl.registry import CONTROLLERS, INPUTS, VEHICLES
+from suspctl.section import Name, Positive, Section
+from suspctl.vehicles.spec import parameters
 
 
 class SimulationSpec(Section):
@@ -171,10 +164,10 @@ class Experiment(Section):
     title: str = Field(min_length=1)
     book_section: str = ""
     description: str = ""
-    vehicle: VehicleSpec
+    vehicle: VEHICLES.union()
     limits: Limits = Limits()
-    controllers: dict[Name, AnyControllerSpec] = Field(min_length=1)
-    inputs: dict[Name, InputSpec] = Field(min_length=1)
+    controllers: dict[Name, CONTROLLERS.union()] = Field(min_length=1)
+    inputs: dict[Name, INPUTS.union()] = Field(min_length=1)
     simulation: SimulationSpec = SimulationSpec()
     evaluation: EvaluationSpec = EvaluationSpec()
     report: ReportSpec = ReportSpec()
@@ -187,8 +180,9 @@ class Experiment(Section):
     @model_validator(mode="after")
     def _variants_are_parameters(self) -> "Experiment":
         params = type(self.vehicle.params)
+        known = {p.name for p in parameters(self.vehicle.vehicle)}
         for name, overrides in self.variants.items():
-            unknown = set(overrides) - set(params.model_fields)
+            unknown = set(overrides) - known
             if unknown:
                 raise ValueError(f"variants.{name}.{sorted(unknown)[0]} is not a parameter "
                                  f"of {self.vehicle.model}")

@@ -13,10 +13,10 @@ from suspctl.vehicles.signals import Signal
 
 @dataclass(frozen=True)
 class ClosedLoop:
-    """ż = A z + E w and s = C[s] z + F[s] w for each signal s of the plant."""
+    """ż = A z + Bw w and s = C[s] z + F[s] w for each signal s of the plant."""
 
     A: np.ndarray
-    E: np.ndarray
+    Bw: np.ndarray
     C: dict[str, np.ndarray]
     F: dict[str, np.ndarray]
     signals: dict[str, Signal]
@@ -27,17 +27,17 @@ class ClosedLoop:
 
 
 def close_loop(plant: LinearPlant, k: LinearController) -> ClosedLoop:
-    """u = Cc η + Dc Cy x substituted into ẋ = A x + B u + E w and η̇ = Ac η + Bc Cy x."""
+    """u = Cc η + Dc Cy x substituted into ẋ = A x + B u + Bw w and η̇ = Ac η + Bc Cy x."""
     n_eta = k.Ac.shape[0]
     A = np.block([
         [plant.A + plant.B @ k.Dc @ k.Cy, plant.B @ k.Cc],
         [k.Bc @ k.Cy, k.Ac],
     ])
-    E = np.vstack([plant.E, np.zeros((n_eta, plant.E.shape[1]))])
+    Bw = np.vstack([plant.Bw, np.zeros((n_eta, plant.Bw.shape[1]))])
     C, F, signals = {}, {}, {}
     for o in plant.outputs:
         name = o.signal.name
         C[name] = np.hstack([o.C + o.D @ k.Dc @ k.Cy, o.D @ k.Cc])
         F[name] = o.F
         signals[name] = o.signal
-    return ClosedLoop(A, E, C, F, signals, plant.performance)
+    return ClosedLoop(A, Bw, C, F, signals, plant.performance)

@@ -10,9 +10,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from suspctl.artifacts.design import Law
+from suspctl.controllers.law import RuntimeLaw
+
 
 @dataclass(frozen=True)
-class LinearController:
+class LinearController(RuntimeLaw):
+    kind = "linear"
+
     Ac: np.ndarray
     Bc: np.ndarray
     Cc: np.ndarray
@@ -27,9 +32,15 @@ class LinearController:
         return cls(np.zeros((0, 0)), np.zeros((0, n_x)), np.zeros((n_u, 0)), K, np.eye(n_x))
 
     @classmethod
-    def from_artifact(cls, matrices: dict) -> "LinearController":
-        """The controller stored by :meth:`matrices` (shapes kept, (0, 0) included)."""
-        return cls(*(np.asarray(matrices[k], dtype=float) for k in ("Ac", "Bc", "Cc", "Dc", "Cy")))
+    def from_parameters(cls, parameters: dict, vehicle=None) -> "LinearController":
+        """The controller stored by :meth:`matrices` (shapes kept, (0, 0) included); the
+        same on every vehicle."""
+        return cls(*(np.asarray(parameters[k], dtype=float)
+                     for k in ("Ac", "Bc", "Cc", "Dc", "Cy")))
+
+    def law(self) -> Law:
+        """As a design hands it over."""
+        return Law(self.kind, self.matrices())
 
     # -- the Controller protocol of the nonlinear engine ------------------------------------
     @property

@@ -18,11 +18,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from suspctl.artifacts.design import Law
+from suspctl.controllers.law import RuntimeLaw
 from suspctl.controllers.linear import LinearController
 
 
 @dataclass(frozen=True)
-class LoadDependentGain:
+class LoadDependentGain(RuntimeLaw):
+    kind = "load_dependent"
+    shown_as = "load_dependent"
+
     P_bar: tuple[np.ndarray, np.ndarray]
     """P̄1, P̄2 (the inverse Lyapunov matrices at the vertices, (2.85))."""
     K_bar: tuple[np.ndarray, np.ndarray]
@@ -47,13 +52,20 @@ class LoadDependentGain:
         """The run-time law on a vehicle of body mass ms."""
         return LinearController.static(self.gain(ms))
 
-    def to_artifact(self) -> dict:
-        return {"P_bar": [np.asarray(P, dtype=float) for P in self.P_bar],
-                "K_bar": [np.atleast_2d(np.asarray(K, dtype=float)) for K in self.K_bar],
-                "vertex_ms": list(self.vertex_ms)}
+    def law(self) -> Law:
+        """As a design hands it over."""
+        return Law(self.kind, {"P_bar": [np.asarray(P, dtype=float) for P in self.P_bar],
+                               "K_bar": [np.atleast_2d(np.asarray(K, dtype=float))
+                                         for K in self.K_bar],
+                               "vertex_ms": list(self.vertex_ms)})
 
     @classmethod
-    def from_artifact(cls, stored: dict) -> "LoadDependentGain":
-        return cls(tuple(np.asarray(P, dtype=float) for P in stored["P_bar"]),
-                   tuple(np.atleast_2d(np.asarray(K, dtype=float)) for K in stored["K_bar"]),
-                   tuple(float(m) for m in stored["vertex_ms"]))
+    def stored(cls, parameters: dict) -> "LoadDependentGain":
+        return cls(tuple(np.asarray(P, dtype=float) for P in parameters["P_bar"]),
+                   tuple(np.atleast_2d(np.asarray(K, dtype=float)) for K in parameters["K_bar"]),
+                   tuple(float(m) for m in parameters["vertex_ms"]))
+
+    @classmethod
+    def from_parameters(cls, parameters: dict, vehicle) -> LinearController:
+        """K(ms) of (2.104) at the vehicle's body mass."""
+        return cls.stored(parameters).at(vehicle.ms)

@@ -1,6 +1,6 @@
 """A posteriori checks of a loop closed through an actuator input delay, Sect. 6.1:
 
-    ż = A z + B u(t − d) + E w,   u = K z,   s = C z + D u(t − d) + F w   for every signal s,
+    ż = A z + B u(t − d) + Bw w,   u = K z,   s = C z + D u(t − d) + F w   for every signal s,
 
 (z = [x; η] with the controller's state, so a static gain is (6.2)). Independent of any
 LMI, each quantity computed two ways:
@@ -11,7 +11,7 @@ LMI, each quantity computed two ways:
   characteristic equation (s ← s − 1/tr(T(s)⁻¹T′(s)), T(s) = sI − A − BK e^{−sd}, with
   its relative residual σmin(T(s))); (b) as poles of the rational loop in which e^{−sd} is a
   cascade of [2/2] Padé sections of delay d/N each. The rightmost roots must agree.
-- Frequency response G(jω) = (C + D K e^{−jωd})(jωI − A − BK e^{−jωd})⁻¹E + F and its
+- Frequency response G(jω) = (C + D K e^{−jωd})(jωI − A − BK e^{−jωd})⁻¹Bw + F and its
   largest singular value; the entire-frequency H∞ norm (a) by a dense logarithmic sweep of
   the exact G refined by a bounded scalar search around the peaks, (b) python-control's
   ``linfnorm`` of the Padé loop; the band norm over [f1, f2] (a) by the same sweep,
@@ -26,7 +26,7 @@ import control
 import numpy as np
 
 from suspctl.controllers.linear import LinearController
-from suspctl.evaluation.frequency import refined_peak
+from suspctl.evaluation.frequency import band_two_ways, hinf_two_ways
 from suspctl.vehicles.linear_plant import LinearPlant
 
 PADE_SECTIONS = 16
@@ -40,7 +40,7 @@ class DelayedLoop:
     A: np.ndarray
     B: np.ndarray
     K: np.ndarray
-    E: np.ndarray
+    Bw: np.ndarray
     C: dict[str, np.ndarray]
     D: dict[str, np.ndarray]
     F: dict[str, np.ndarray]
@@ -58,12 +58,12 @@ def delayed_loop(plant: LinearPlant, k: LinearController, delay: float) -> Delay
     n_eta = k.Ac.shape[0]
     A = np.block([[plant.A, np.zeros((plant.n_states, n_eta))], [k.Bc @ k.Cy, k.Ac]])
     B = np.vstack([plant.B, np.zeros((n_eta, plant.n_inputs))])
-    E = np.vstack([plant.E, np.zeros((n_eta, plant.E.shape[1]))])
+    Bw = np.vstack([plant.Bw, np.zeros((n_eta, plant.Bw.shape[1]))])
     K = np.hstack([k.Dc @ k.Cy, k.Cc])
     C = {o.signal.name: np.hstack([o.C, np.zeros((o.C.shape[0], n_eta))]) for o in plant.outputs}
     D = {o.signal.name: o.D for o in plant.outputs}
     F = {o.signal.name: o.F for o in plant.outputs}
-    return DelayedLoop(A, B, K, E, C, D, F, delay, plant.performance)
+    return DelayedLoop(A, B, K, Bw, C, D, F, delay, plant.performance)
 
 
 # -- stability -----------------------------------------------------------------------------
@@ -134,10 +134,10 @@ def pade_loop(loop: DelayedLoop, output: str, sections: int = PADE_SECTIONS) -> 
     Ap, Bp, Cp, Dp = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (P.A, P.B, P.C, P.D))
     BK = Bp @ loop.K
     A = np.block([[loop.A + loop.B @ Dp @ loop.K, loop.B @ Cp], [BK, Ap]])
-    E = np.vstack([loop.E, np.zeros((Ap.shape[0], loop.E.shape[1]))])
+    Bw = np.vstack([loop.Bw, np.zeros((Ap.shape[0], loop.Bw.shape[1]))])
     D = loop.D[output]
     C = np.hstack([loop.C[output] + D @ Dp @ loop.K, D @ Cp])
-    return control.ss(A, E, C, loop.F[output])
+    return control.ss(A, Bw, C, loop.F[output])
 
 
 def stability(loop: DelayedLoop, nodes: int = NODES, sections: int = PADE_SECTIONS,
@@ -171,7 +171,7 @@ def response(loop: DelayedLoop, output: str, f_hz: np.ndarray) -> np.ndarray:
     delay = np.exp(-s * loop.delay)[:, None, None]
     n = loop.A.shape[0]
     T = s[:, None, None] * np.eye(n) - loop.A - delay * loop.A1
-    X = np.linalg.solve(T, np.broadcast_to(loop.E, (s.size,) + loop.E.shape))
+    X = np.linalg.solve(T, np.broadcast_to(loop.Bw, (s.size,) + loop.Bw.shape))
     return (loop.C[output] + delay * (loop.D[output] @ loop.K)) @ X + loop.F[output]
 
 
@@ -179,28 +179,18 @@ def sigma_max(loop: DelayedLoop, output: str, f_hz: np.ndarray) -> np.ndarray:
     return np.linalg.svd(response(loop, output, f_hz), compute_uv=False)[:, 0]
 
 
-def _peak(loop: DelayedLoop, output: str, f: np.ndarray) -> tuple[float, float]:
-    return refined_peak(lambda x: sigma_max(loop, output, x), f)
-
-
 def hinf_norm(loop: DelayedLoop, output: str, f_range: tuple[float, float], n: int) -> dict:
-    """Entire-frequency H∞ norm of w → output with the delay, two ways."""
-    sweep, f_sweep = _peak(loop, output, np.geomspace(min(f_range[0], 1e-3),
-                                                      max(f_range[1], 1e3), 4 * n))
-    peak, w_peak = control.linfnorm(pade_loop(loop, output))
-    return {"sweep": sweep, "sweep_f_hz": f_sweep, "pade_slicot": float(peak),
-            "pade_slicot_f_hz": float(w_peak) / (2 * np.pi), "rel_diff": _rel(sweep, float(peak))}
+    """Entire-frequency H∞ norm of w → output with the delay, two ways: the exact G swept,
+    SLICOT on the Padé loop."""
+    return hinf_two_ways(lambda f: sigma_max(loop, output, f), pade_loop(loop, output),
+                         f_range, n, second="pade_slicot")
 
 
 def band_norm(loop: DelayedLoop, output: str, band: tuple[float, float], n: int) -> dict:
-    """H∞ norm of w → output with the delay over f1 ≤ f ≤ f2, two ways."""
-    sweep, f_sweep = _peak(loop, output, np.geomspace(band[0], band[1], n))
-    f = np.linspace(band[0], band[1], 20 * n)
-    G = pade_loop(loop, output).frequency_response(2 * np.pi * f, squeeze=False).complex
-    grid = np.linalg.svd(np.moveaxis(G, -1, 0), compute_uv=False)[:, 0]
-    return {"sweep": sweep, "sweep_f_hz": f_sweep, "pade_uniform_grid": float(np.max(grid)),
-            "pade_uniform_grid_f_hz": float(f[np.argmax(grid)]),
-            "rel_diff": _rel(sweep, float(np.max(grid)))}
+    """H∞ norm of w → output with the delay over f1 ≤ f ≤ f2, two ways: the exact G swept,
+    the Padé loop on a dense uniform grid."""
+    return band_two_ways(lambda f: sigma_max(loop, output, f), pade_loop(loop, output), band,
+                         n, second="pade_uniform_grid")
 
 
 def certify_delayed(loop: DelayedLoop, gamma: float | None, band_hz: tuple[float, float] | None,
@@ -219,7 +209,3 @@ def certify_delayed(loop: DelayedLoop, gamma: float | None, band_hz: tuple[float
         achieved = (cert["band_hinf"] if band_hz is not None else cert["hinf"])["sweep"]
         cert["achieved_within_gamma"] = bool(achieved <= gamma * (1 + 1e-6))
     return cert
-
-
-def _rel(a: float, b: float) -> float:
-    return abs(a - b) / max(abs(a), abs(b), 1e-300)

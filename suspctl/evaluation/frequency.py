@@ -7,7 +7,7 @@
 - Band-limited H∞ norm over [f1, f2] (the finite-frequency index of Theorem 3.5):
   (a) logarithmic sweep + refinement; (b) python-control's ``frequency_response`` on a
   dense uniform grid.
-- H2 norm: (a) controllability Gramian, ‖G‖2² = tr(C W Cᵀ), A W + W Aᵀ + E Eᵀ = 0;
+- H2 norm: (a) controllability Gramian, ‖G‖2² = tr(C W Cᵀ), A W + W Aᵀ + Bw Bwᵀ = 0;
   (b) the frequency integral (1/π)∫₀^∞ ‖G(jω)‖F² dω on a logarithmic grid.
 """
 
@@ -29,7 +29,7 @@ def response(cl: ClosedLoop, output: str, f_hz: np.ndarray) -> np.ndarray:
     C, F = cl.C[output], cl.F[output]
     n = cl.A.shape[0]
     s = 2j * np.pi * np.asarray(f_hz, dtype=float)
-    X = np.linalg.solve(s[:, None, None] * np.eye(n) - cl.A, np.broadcast_to(cl.E, (s.size,) + cl.E.shape))
+    X = np.linalg.solve(s[:, None, None] * np.eye(n) - cl.A, np.broadcast_to(cl.Bw, (s.size,) + cl.Bw.shape))
     return C @ X + F
 
 
@@ -60,32 +60,46 @@ def refined_peak(sigma: Callable[[np.ndarray], np.ndarray], f: np.ndarray) -> tu
     return best, best_f
 
 
-def _refined_peak(cl: ClosedLoop, output: str, lo: float, hi: float, n: int) -> tuple[float, float]:
-    return refined_peak(lambda f: sigma_max(cl, output, f), np.geomspace(lo, hi, n))
-
-
 def _ss(cl: ClosedLoop, output: str) -> control.StateSpace:
-    return control.ss(cl.A, cl.E, cl.C[output], cl.F[output])
+    return control.ss(cl.A, cl.Bw, cl.C[output], cl.F[output])
+
+
+def hinf_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.StateSpace,
+                  f_range: tuple[float, float], n: int, second: str = "slicot") -> dict:
+    """The entire-frequency H∞ norm of one loop two ways: ``sigma`` (σ̄ at frequencies in Hz)
+    swept densely and refined, and ``system``'s norm by python-control's ``linfnorm``
+    (SLICOT AB13DD), reported as ``second``."""
+    sweep, f_sweep = refined_peak(sigma, np.geomspace(min(f_range[0], 1e-3),
+                                                      max(f_range[1], 1e3), 4 * n))
+    peak, w_peak = control.linfnorm(system)
+    return {"sweep": sweep, "sweep_f_hz": f_sweep, second: float(peak),
+            f"{second}_f_hz": float(w_peak) / (2 * np.pi), "rel_diff": _rel(sweep, float(peak))}
+
+
+def band_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.StateSpace,
+                  band: tuple[float, float], n: int, second: str = "uniform_grid") -> dict:
+    """The H∞ norm over f1 ≤ f ≤ f2 two ways: ``sigma`` swept and refined, and ``system``'s
+    frequency response (python-control) on a dense uniform grid, reported as ``second``."""
+    sweep, f_sweep = refined_peak(sigma, np.geomspace(band[0], band[1], n))
+    f = np.linspace(band[0], band[1], 20 * n)
+    G = system.frequency_response(2 * np.pi * f, squeeze=False).complex
+    grid = np.linalg.svd(np.moveaxis(G, -1, 0), compute_uv=False)[:, 0]
+    return {"sweep": sweep, "sweep_f_hz": f_sweep, second: float(np.max(grid)),
+            f"{second}_f_hz": float(f[np.argmax(grid)]),
+            "rel_diff": _rel(sweep, float(np.max(grid)))}
 
 
 def hinf_norm(cl: ClosedLoop, output: str, f_range: tuple[float, float], n: int) -> dict:
-    """Entire-frequency H∞ norm of w → output, two ways (see module docstring)."""
-    sweep, f_sweep = _refined_peak(cl, output, min(f_range[0], 1e-3), max(f_range[1], 1e3), 4 * n)
-    peak, w_peak = control.linfnorm(_ss(cl, output))
-    slicot = float(peak)
-    return {"sweep": sweep, "sweep_f_hz": f_sweep, "slicot": slicot,
-            "slicot_f_hz": float(w_peak) / (2 * np.pi), "rel_diff": _rel(sweep, slicot)}
+    """Entire-frequency H∞ norm of w → output, two ways (see module docstring); the loop
+    must be stable (the norm of an unstable loop is infinite)."""
+    if np.max(cl.poles().real) >= 0:
+        raise ValueError("the closed loop is not Hurwitz: its H∞ norm is infinite")
+    return hinf_two_ways(lambda f: sigma_max(cl, output, f), _ss(cl, output), f_range, n)
 
 
 def band_norm(cl: ClosedLoop, output: str, band: tuple[float, float], n: int) -> dict:
     """H∞ norm of w → output restricted to f1 ≤ f ≤ f2, two ways."""
-    sweep, f_sweep = _refined_peak(cl, output, band[0], band[1], n)
-    f = np.linspace(band[0], band[1], 20 * n)
-    G = _ss(cl, output).frequency_response(2 * np.pi * f, squeeze=False).complex
-    grid = np.linalg.svd(np.moveaxis(G, -1, 0), compute_uv=False)[:, 0]
-    return {"sweep": sweep, "sweep_f_hz": f_sweep, "uniform_grid": float(np.max(grid)),
-            "uniform_grid_f_hz": float(f[np.argmax(grid)]),
-            "rel_diff": _rel(sweep, float(np.max(grid)))}
+    return band_two_ways(lambda f: sigma_max(cl, output, f), _ss(cl, output), band, n)
 
 
 def h2_norm(cl: ClosedLoop, output: str) -> dict:
@@ -93,7 +107,7 @@ def h2_norm(cl: ClosedLoop, output: str) -> dict:
     if np.any(cl.F[output]):
         return {"gramian": float("inf"), "frequency_integral": float("inf"), "rel_diff": 0.0}
     C = cl.C[output]
-    W = solve_continuous_lyapunov(cl.A, -cl.E @ cl.E.T)
+    W = solve_continuous_lyapunov(cl.A, -cl.Bw @ cl.Bw.T)
     gram = float(np.sqrt(max(np.trace(C @ W @ C.T), 0.0)))
     w = np.geomspace(1e-4, 1e5, 40000)
     G = response(cl, output, w / (2 * np.pi))

@@ -57,11 +57,11 @@ def spectral_radius(plant: LinearPlant, K: np.ndarray, h: float) -> float:
 def _lifted(plant: LinearPlant, K: np.ndarray, h: float, N: int):
     """(Ad, Bd, M) of the lifted loop with N sub-intervals (module doc)."""
     perf = plant.output(plant.performance)
-    n, m_u, m_w = plant.n_states, plant.n_inputs, plant.E.shape[1]
+    n, m_u, m_w = plant.n_states, plant.n_inputs, plant.Bw.shape[1]
     delta = h / N
     k = n + m_u + m_w
     F = np.zeros((k, k))
-    F[:n, :n], F[:n, n:n + m_u], F[:n, n + m_u:] = plant.A, plant.B, plant.E
+    F[:n, :n], F[:n, n:n + m_u], F[:n, n + m_u:] = plant.A, plant.B, plant.Bw
     H = np.hstack([perf.C, perf.D, perf.F])
     vl = expm(np.block([[-F.T, H.T @ H], [np.zeros((k, k)), F]]) * delta)
     step = vl[k:, k:]

@@ -144,13 +144,13 @@ def criterion(cl: ClosedLoop, resistance: float, force_constant: float, *, level
 def white_noise_criterion(cl: ClosedLoop, resistance: float, force_constant: float,
                           force: str = "force") -> dict[str, float]:
     """Ē_s of (8.13) two ways: the frequency integral and (R/ki²)·E[F²] + E[F·v] from the
-    Gramian A W + W Aᵀ + E Eᵀ = 0 (infinite when the road feeds F or v directly)."""
+    Gramian A W + W Aᵀ + Bw Bwᵀ = 0 (infinite when the road feeds F or v directly)."""
     integral = criterion(cl, resistance, force_constant, force=force)
     c_f, c_v = cl.C[force], cl.C[cl.signals[force].velocity]
     if np.any(cl.F[force]) or np.any(cl.F[cl.signals[force].velocity]):
         gram = float("inf")
     else:
-        W = solve_continuous_lyapunov(cl.A, -cl.E @ cl.E.T)
+        W = solve_continuous_lyapunov(cl.A, -cl.Bw @ cl.Bw.T)
         gram = float(resistance / force_constant**2 * np.trace(c_f @ W @ c_f.T)
                      + np.trace(c_f @ W @ c_v.T))
     return {"frequency_integral": integral, "gramian": gram,

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from suspctl import tree
 from suspctl.errors import ExperimentError
 
 IGNORED = ("provenance",)
@@ -43,20 +44,9 @@ def load_metrics(path: str | Path) -> dict:
         raise ExperimentError(f"not valid JSON: {e.msg} (line {e.lineno})", file=str(path)) from None
 
 
-def flatten(tree: Any, prefix: str = "") -> dict[str, Any]:
-    if isinstance(tree, dict):
-        out = {}
-        for k, v in tree.items():
-            if k in IGNORED:
-                continue
-            out.update(flatten(v, f"{prefix}.{k}" if prefix else str(k)))
-        return out
-    if isinstance(tree, list):
-        out = {}
-        for i, v in enumerate(tree):
-            out.update(flatten(v, f"{prefix}.{i}"))
-        return out
-    return {prefix: tree}
+def flatten(metrics: Any) -> dict[str, Any]:
+    """Every leaf by its dotted path, provenance left out."""
+    return dict(tree.leaves(metrics, skip=lambda key: key in IGNORED))
 
 
 def _close(a: Any, b: Any, rtol: float, atol: float) -> bool:
@@ -118,25 +108,11 @@ def write_golden(reports: Path, golden: Path,
     for metrics_file in sorted(Path(reports).glob("*/metrics.json")):
         if metrics_file.parent.resolve() == Path(golden).resolve():
             continue
-        m = _without(json.loads(metrics_file.read_text()), ignored)
+        m = tree.prune(json.loads(metrics_file.read_text()),
+                       lambda path: any(fnmatch(path, p) for p in ignored))
         m.pop("provenance", None)
         target = Path(golden) / metrics_file.parent.name / "metrics.json"
         target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
         written.append(target)
     return written
-
-
-def _without(tree: Any, patterns: list[str], prefix: str = "") -> Any:
-    """The tree less the leaves whose paths match a pattern."""
-    if isinstance(tree, dict):
-        out = {}
-        for k, v in tree.items():
-            path = f"{prefix}.{k}" if prefix else str(k)
-            if not isinstance(v, (dict, list)) and any(fnmatch(path, p) for p in patterns):
-                continue
-            out[k] = _without(v, patterns, path)
-        return out
-    if isinstance(tree, list):
-        return [_without(v, patterns, f"{prefix}.{i}") for i, v in enumerate(tree)]
-    return tree

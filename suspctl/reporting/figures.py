@@ -126,19 +126,19 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
         return _png(fig)
 
 
-def psds(curves: dict[str, dict], labels: dict[str, str], road: str, output_label: str,
+def psds(curves: dict, labels: dict[str, str], road: str, output_label: str,
          unit: str) -> bytes:
     """Welch estimate from the simulation (solid) and |G|²·Gq̇ of (3.77) (dashed)."""
     with plt.rc_context(_STYLE):
         fig, ax = plt.subplots(figsize=(7, 3.2))
         for i, (c, d) in enumerate(curves.items()):
             color = f"C{i}"
-            keep = d["f_hz"] > 0
-            ax.loglog(d["f_hz"][keep], d["estimated"][keep], color=color,
+            keep = d.f_hz > 0
+            ax.loglog(d.f_hz[keep], d.estimated[keep], color=color,
                       label=f"{labels[c]} (simulated)")
-            ax.loglog(d["f_hz"][keep], d["analytic"][keep], color=color, ls="--", lw=0.9,
+            ax.loglog(d.f_hz[keep], d.analytic[keep], color=color, ls="--", lw=0.9,
                       label=f"{labels[c]} (|G|²·Gq̇, (3.77))")
-        top = max(float(np.max(d["estimated"])) for d in curves.values())
+        top = max(float(np.max(d.estimated)) for d in curves.values())
         ax.set_xlim(0.1, 50)
         ax.set_ylim(top * 1e-5, top * 3)
         ax.set_xlabel("frequency (Hz)")

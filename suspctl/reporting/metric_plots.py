@@ -1,6 +1,6 @@
 """Metric plots (``report.plots``, :class:`suspctl.config.schema.MetricPlot`): the values
 a figure draws, read from metrics.json by the dotted paths of ``published:`` entries
-(:func:`suspctl.evaluation.published.lookup`), and the caption saying where they come
+(:mod:`suspctl.tree`), and the caption saying where they come
 from. A path that does not resolve is an :class:`ExperimentError` naming the plot's key;
 a value that is None (an infeasible design's γ) is skipped, and so is a controller whose
 design is infeasible and lacks the path (its checks were never run)."""
@@ -9,14 +9,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from numbers import Real
-from typing import Any
 
 import numpy as np
 
 from suspctl.config.schema import MetricPlot, PlotSeries, PublishedValue
+from suspctl import tree
 from suspctl.errors import ExperimentError
-from suspctl.evaluation.published import lookup
-from suspctl.pipeline import usable
+from suspctl.artifacts.design import Status
 
 Leaves = list[tuple[str, float | None]]
 """(concrete path, value) of every number a path resolves to, in order."""
@@ -56,55 +55,37 @@ class ResolvedPlot:
         return self.spec.y_label or self.spec.series[0].y
 
 
-def _paths(metrics: dict, path: str) -> list[str]:
-    """The concrete paths of ``path``, each ``*`` expanded to every index of the list there."""
-    head, star, tail = path.partition(".*")
-    if not star:
-        return [path]
-    node = lookup(metrics, head)
-    if not isinstance(node, (list, tuple, np.ndarray)):
-        raise KeyError("*")
-    return [p for i in range(len(node)) for p in _paths(metrics, f"{head}.{i}{tail}")]
-
-
-def _leaves(node: Any, path: str) -> list[tuple[str, Any]]:
-    """Every scalar under ``node`` with its path (arrays and lists read in order)."""
-    if isinstance(node, np.ndarray):
-        node = node.tolist()
-    if isinstance(node, (list, tuple)):
-        return [leaf for i, v in enumerate(node) for leaf in _leaves(v, f"{path}.{i}")]
-    return [(path, node)]
-
-
-def values(metrics: dict, path: str, file: str | None, key: str) -> Leaves:
+def values(metrics: dict, path: str, key: str) -> Leaves:
     """The numbers at ``path`` (None where the metrics hold None); KeyError if it does
     not resolve, ExperimentError if it resolves to something other than numbers."""
     out = []
-    for concrete in _paths(metrics, path):
-        for where, v in _leaves(lookup(metrics, concrete), concrete):
+    for concrete in tree.expand(metrics, path):
+        node = tree.get(metrics, concrete)
+        found = [(concrete, node)] if isinstance(node, dict) else tree.leaves(node, concrete)
+        for where, v in found:
             if v is not None and (isinstance(v, bool) or not isinstance(v, Real)):
                 raise ExperimentError(f"{path!r} is not a number or an array of numbers "
-                                      f"({where} is {type(v).__name__})", file=file, key=key)
+                                      f"({where} is {type(v).__name__})", key=key)
             out.append((where, None if v is None else float(v)))
     return out
 
 
-def _controller_leaves(metrics: dict, s: PlotSeries, c: str, file: str | None,
+def _controller_leaves(metrics: dict, s: PlotSeries, c: str,
                        key: str) -> tuple[Leaves, Leaves] | str:
     """(x, y) leaves of the series for controller c, or why it is skipped."""
     controller = metrics["controllers"].get(c)
     if controller is None:
         field = "controllers" if s.controllers else "per_controller"
-        raise ExperimentError(f"no controller {c!r}", file=file, key=f"{key}.{field}")
+        raise ExperimentError(f"no controller {c!r}", key=f"{key}.{field}")
     try:
-        return _leaves_of(metrics, s, file, key, c)
+        return _leaves_of(metrics, s, key, c)
     except ExperimentError:
-        if usable(controller):
+        if Status(controller["status"]).usable:
             raise
         return controller["status"]
 
 
-def _leaves_of(metrics: dict, s: PlotSeries, file: str | None, key: str,
+def _leaves_of(metrics: dict, s: PlotSeries, key: str,
                c: str | None = None) -> tuple[Leaves, Leaves]:
     """(x, y) leaves of the series, ``{c}`` replaced by controller c if given; a path
     that does not resolve is an ExperimentError naming the key of its axis."""
@@ -112,39 +93,38 @@ def _leaves_of(metrics: dict, s: PlotSeries, file: str | None, key: str,
     for axis in ("x", "y"):
         path = getattr(s, axis) if c is None else getattr(s, axis).replace("{c}", c)
         try:
-            out.append(values(metrics, path, file, f"{key}.{axis}"))
+            out.append(values(metrics, path, f"{key}.{axis}"))
         except KeyError as missing:
             raise ExperimentError(f"{path!r} is not a quantity of this experiment's metrics "
-                                  f"(no {missing.args[0]!r})", file=file,
+                                  f"(no {missing.args[0]!r})",
                                   key=f"{key}.{axis}") from None
     return out[0], out[1]
 
 
-def _pairs(x: Leaves, y: Leaves, file: str | None, key: str) -> list[tuple]:
+def _pairs(x: Leaves, y: Leaves, key: str) -> list[tuple]:
     """(x path, x, y path, y) of the points where both values exist."""
     if len(x) != len(y):
         raise ExperimentError(f"x has {len(x)} values, y {len(y)}: they are drawn pairwise",
-                              file=file, key=key)
+                              key=key)
     return [(xp, xv, yp, yv) for (xp, xv), (yp, yv) in zip(x, y)
             if xv is not None and yv is not None]
 
 
-def _series(metrics: dict, s: PlotSeries, file: str | None,
-            key: str) -> tuple[list[tuple[str, list[tuple]]], list[str]]:
+def _series(metrics: dict, s: PlotSeries, key: str) -> tuple[list[tuple[str, list[tuple]]], list[str]]:
     """The series' lines as (label, points) and the controllers it skips, with why."""
     lines, skipped = [], []
     if s.controllers:
         points = []
         for c in s.controllers:
-            got = _controller_leaves(metrics, s, c, file, key)
+            got = _controller_leaves(metrics, s, c, key)
             if isinstance(got, str):
                 skipped.append(f"{c} ({got})")
                 continue
             if len(got[0]) != 1 or len(got[1]) != 1:
                 raise ExperimentError(f"one point per controller needs a number at x and "
                                       f"at y; for {c} they hold {len(got[0])} and "
-                                      f"{len(got[1])} values", file=file, key=key)
-            found = _pairs(*got, file, key)
+                                      f"{len(got[1])} values", key=key)
+            found = _pairs(*got, key)
             if found:
                 points += found
             else:
@@ -152,15 +132,15 @@ def _series(metrics: dict, s: PlotSeries, file: str | None,
         lines += [(s.label or s.y, points)] if points else []
     elif s.per_controller:
         for c in s.per_controller:
-            got = _controller_leaves(metrics, s, c, file, key)
-            points = [] if isinstance(got, str) else _pairs(*got, file, key)
+            got = _controller_leaves(metrics, s, c, key)
+            points = [] if isinstance(got, str) else _pairs(*got, key)
             if points:
                 label = metrics["controllers"][c]["label"]
                 lines.append(((s.label or "{label}").replace("{label}", label), points))
             else:
                 skipped.append(f"{c} ({got if isinstance(got, str) else 'no value'})")
     else:
-        points = _pairs(*_leaves_of(metrics, s, file, key), file, key)
+        points = _pairs(*_leaves_of(metrics, s, key), key)
         if points:
             lines.append((s.label or s.y, points))
         else:
@@ -181,12 +161,12 @@ def _describe(s: PlotSeries, kind: str) -> str:
 
 
 def resolve_plot(metrics: dict, spec: MetricPlot, published: list[PublishedValue],
-                 file: str | None, key: str) -> ResolvedPlot:
+                 key: str) -> ResolvedPlot:
     """The numbers ``spec`` (the experiment's ``key``, e.g. report.plots.0) draws."""
     book = {p.quantity: p for p in published}
     lines, markers, sources, skipped = [], [], [], []
     for j, s in enumerate(spec.series):
-        drawn, missed = _series(metrics, s, file, f"{key}.series.{j}")
+        drawn, missed = _series(metrics, s, f"{key}.series.{j}")
         skipped += missed
         for i, (label, points) in enumerate(drawn):
             lines.append(Line(label, np.array([p[1] for p in points]),
@@ -197,7 +177,7 @@ def resolve_plot(metrics: dict, spec: MetricPlot, published: list[PublishedValue
                     sources.append(book[yp].source or yp)
     if spec.published and not markers:
         raise ExperimentError("no published value is the y of a plotted point",
-                              file=file, key=f"{key}.published")
+                              key=f"{key}.published")
     caption = [spec.title + ".", spec.caption.strip(), "Values from metrics.json: "
                + "; ".join(_describe(s, spec.kind) for s in spec.series) + "."]
     if markers:

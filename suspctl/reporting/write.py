@@ -10,14 +10,16 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from suspctl.artifacts.report import ReportFiles
 
-def write_report(artifact: dict, target: Path) -> None:
+
+def write_report(report: ReportFiles, target: Path) -> None:
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}."))
     tmp.chmod(0o755)
     try:
-        for rel, data in artifact["files"].items():
+        for rel, data in report.files.items():
             path = tmp / rel
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_bytes(data.tobytes())

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from suspctl.config.base import Positive, Section
+from suspctl.section import Positive, Section
 from suspctl.roads.profile import RoadProfile
 
 

@@ -15,7 +15,7 @@ from typing import Literal
 import numpy as np
 from pydantic import model_validator
 
-from suspctl.config.base import Positive
+from suspctl.section import Positive
 from suspctl.roads.base import RoadSpec
 from suspctl.roads.profile import RoadProfile
 

@@ -6,7 +6,7 @@ from typing import Literal
 
 import numpy as np
 
-from suspctl.config.base import Positive
+from suspctl.section import Positive
 from suspctl.roads.base import RoadSpec
 from suspctl.roads.profile import RoadProfile, delayed
 

@@ -6,7 +6,7 @@ from typing import Literal
 
 import numpy as np
 
-from suspctl.config.base import NonNegative, Positive
+from suspctl.section import NonNegative, Positive
 from suspctl.roads.base import RoadSpec
 from suspctl.roads.profile import RoadProfile, delayed
 

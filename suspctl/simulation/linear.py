@@ -1,9 +1,9 @@
 """Linear closed loops by exact discretisation.
 
-ż = A z + E w with w linear between samples (first-order hold) is exact at the samples:
-with M = [[A, E, 0], [0, 0, I], [0, 0, 0]]·dt and expm(M) = [[Φ, Γ0, Γ1], …],
+ż = A z + Bw w with w linear between samples (first-order hold) is exact at the samples:
+with M = [[A, Bw, 0], [0, 0, I], [0, 0, 0]]·dt and expm(M) = [[Φ, Γ0, Γ1], …],
 z_{k+1} = Φ z_k + Γ0 w_k + Γ1 (w_{k+1} − w_k)/dt. A piecewise-constant w (zero-order
-hold, Γ1 = 0) is the special case used for sample-and-hold inputs. Batches: A and E may
+hold, Γ1 = 0) is the special case used for sample-and-hold inputs. Batches: A and Bw may
 carry leading batch dimensions, w too; they broadcast.
 """
 
@@ -15,23 +15,23 @@ from scipy.linalg import expm
 from suspctl.errors import SimulationDiverged
 
 
-def discretize(A: np.ndarray, E: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Φ, Γ0, Γ1 (batched over leading dimensions of A and E)."""
-    batch = np.broadcast_shapes(A.shape[:-2], E.shape[:-2])
-    n, m = A.shape[-1], E.shape[-1]
+def discretize(A: np.ndarray, Bw: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Φ, Γ0, Γ1 (batched over leading dimensions of A and Bw)."""
+    batch = np.broadcast_shapes(A.shape[:-2], Bw.shape[:-2])
+    n, m = A.shape[-1], Bw.shape[-1]
     M = np.zeros(batch + (n + 2 * m, n + 2 * m))
     M[..., :n, :n] = A
-    M[..., :n, n:n + m] = E
+    M[..., :n, n:n + m] = Bw
     M[..., n:n + m, n + m:] = np.eye(m)
     P = expm(M * dt)
     return P[..., :n, :n], P[..., :n, n:n + m], P[..., :n, n + m:] / dt
 
 
-def simulate(A: np.ndarray, E: np.ndarray, w: np.ndarray, dt: float,
+def simulate(A: np.ndarray, Bw: np.ndarray, w: np.ndarray, dt: float,
              z0: np.ndarray | None = None, bound: float = np.inf) -> np.ndarray:
     """States z (…, n, N) at the samples of w (…, m, N); stops with
     :class:`SimulationDiverged` when a state is non-finite or beyond ``bound``."""
-    Phi, G0, G1 = discretize(A, E, dt)
+    Phi, G0, G1 = discretize(A, Bw, dt)
     n, N = A.shape[-1], w.shape[-1]
     drive = np.einsum("...ij,...jk->...ik", G0, w[..., :-1]) + np.einsum(
         "...ij,...jk->...ik", G1, np.diff(w, axis=-1))
@@ -57,10 +57,10 @@ def _check(z: np.ndarray, bound: float, t: float) -> None:
             "(simulation.divergence_bound)")
 
 
-def simulate_held(A: np.ndarray, B: np.ndarray, E: np.ndarray, K: np.ndarray, w: np.ndarray,
+def simulate_held(A: np.ndarray, B: np.ndarray, Bw: np.ndarray, K: np.ndarray, w: np.ndarray,
                   dt: float, delay_steps: int = 0, hold_steps: int = 1,
                   x0: np.ndarray | None = None, bound: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
-    """ẋ = A x + B u + E w with u = K x held over each step, taken from a delayed or
+    """ẋ = A x + B u + Bw w with u = K x held over each step, taken from a delayed or
     sampled state: over [t_k, t_k+1), u_k = K x(t_j), j = p·⌊(k − m)/p⌋ for a delay of
     m steps (Sect. 6.1, d = m·dt) or a sampling period of p steps (Sect. 6.2, h = p·dt,
     zero-order hold), u = 0 before the first sample (the zero initial function). Exact at
@@ -68,7 +68,7 @@ def simulate_held(A: np.ndarray, B: np.ndarray, E: np.ndarray, K: np.ndarray, w:
     input is held over each step (first order in dt). Returns the states (n, N) and the
     applied inputs (m_u, N)."""
     n, m_u, N = A.shape[0], B.shape[1], w.shape[-1]
-    Phi, G0, G1 = discretize(A, np.hstack([B, E]), dt)
+    Phi, G0, G1 = discretize(A, np.hstack([B, Bw]), dt)
     Gu = G0[:, :m_u]
     drive = G0[:, m_u:] @ w[:, :-1] + G1[:, m_u:] @ np.diff(w, axis=-1)
     x = np.zeros((n, N))

@@ -4,12 +4,12 @@ changes, this one follows."""
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Literal
 
-from suspctl.config.base import Name
-from suspctl.config.limits import Limits
+from suspctl.artifacts.design import Design
+from suspctl.section import Name
 from suspctl.synthesis.base import ControllerSpec
-from suspctl.vehicles.linear_plant import LinearPlant
 
 
 class FromExperimentSpec(ControllerSpec):
@@ -22,7 +22,7 @@ class FromExperimentSpec(ControllerSpec):
     def upstream(self) -> list[tuple[str, str]]:
         return [(self.experiment, self.controller)]
 
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None, upstream=()) -> dict:
-        (artifact,) = upstream
-        kept = {k: v for k, v in artifact.items() if k not in ("type", "certificate")}
-        return {**kept, "source": f"{self.experiment}: controllers.{self.controller}"}
+    def design(self, plants, limits, *, upstream=(), **_) -> Design:
+        (design,) = upstream
+        return dataclasses.replace(design, type=self.type, certificate=None,
+                                   source=f"{self.experiment}: controllers.{self.controller}")

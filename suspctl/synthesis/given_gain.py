@@ -8,11 +8,10 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from suspctl.config.limits import Limits
+from suspctl.artifacts.design import Design, Status
 from suspctl.controllers.linear import LinearController
-from suspctl.errors import SynthesisFailed
+from suspctl.errors import ExperimentError
 from suspctl.synthesis.base import ControllerSpec
-from suspctl.vehicles.linear_plant import LinearPlant
 
 
 class GivenGainSpec(ControllerSpec):
@@ -21,12 +20,11 @@ class GivenGainSpec(ControllerSpec):
     gain: list[float] | list[list[float]] = Field(min_length=1)
     """K (N/m, N·s/m per state), one row per actuator."""
 
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
+    def design(self, plants, limits, **_) -> Design:
+        plant = plants.nominal
         K = np.atleast_2d(np.asarray(self.gain, dtype=float))
         if K.shape != (plant.n_inputs, plant.n_states):
-            raise SynthesisFailed(
+            raise ExperimentError(
                 f"gain has shape {K.shape}, the plant needs {(plant.n_inputs, plant.n_states)}",
-                key="gain",
-            )
-        k = LinearController.static(K)
-        return {"status": "given", "gamma": None, "gain": K, "matrices": k.matrices()}
+                key="gain")
+        return Design(self.type, Status.GIVEN, gain=K, law=LinearController.static(K).law())

@@ -6,16 +6,16 @@ from typing import Literal
 
 import numpy as np
 
-from suspctl.config.limits import Limits
+from suspctl.artifacts.design import Design, Status
 from suspctl.controllers.linear import LinearController
 from suspctl.synthesis.base import ControllerSpec
-from suspctl.vehicles.linear_plant import LinearPlant
 
 
 class PassiveSpec(ControllerSpec):
     type: Literal["passive"]
     label: str = "Passive"
 
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
+    def design(self, plants, limits, **_) -> Design:
+        plant = plants.nominal
         k = LinearController.static(np.zeros((plant.n_inputs, plant.n_states)))
-        return {"status": "not_applicable", "gamma": None, "gain": None, "matrices": k.matrices()}
+        return Design(self.type, Status.NOT_APPLICABLE, law=k.law())

@@ -27,8 +27,8 @@ from typing import Callable
 
 import numpy as np
 
-from suspctl.config.base import Positive, Section
-from suspctl.config.limits import Limits
+from suspctl.section import Positive, Section
+from suspctl.limits import Limits
 from suspctl.roads.profile import RoadProfile
 from suspctl.vehicles.linear_plant import LinearPlant, OutputMap
 from suspctl.vehicles.signals import Kind, Signal
@@ -222,6 +222,11 @@ class CornerModel:
         xd[self._velocities] = qdd[:, 0]
         return xd
 
+    def stroke_velocity(self, x: np.ndarray) -> np.ndarray:
+        """Δẏ across each corner's actuator (m/s) at the state x (n,)."""
+        x = np.asarray(x, dtype=float)
+        return self._deflections(x[self._positions, None], x[self._velocities, None])[1][:, 0]
+
     # -- signals -----------------------------------------------------------------------------
     def static_tire_loads(self) -> np.ndarray:
         """The tire forces (N, compression positive) at the static equilibrium under gravity:
@@ -308,12 +313,12 @@ class CornerModel:
         tire_road = np.hstack([np.diag(c.kt)] + ([np.diag(c.bt)] if self.road_velocity_input
                                                  else []))
         n_w = tire_road.shape[1]
-        E = np.zeros((n, n_w))
-        E[vel] = m_inv @ P.T @ tire_road
+        Bw = np.zeros((n, n_w))
+        Bw[vel] = m_inv @ P.T @ tire_road
 
         rows: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         for j, (axis, *_) in enumerate(self.axes):
-            rows[AXES[axis][0]] = (A[vel[j]], B[vel[j]], E[vel[j]])
+            rows[AXES[axis][0]] = (A[vel[j]], B[vel[j]], Bw[vel[j]])
             rows[axis] = (np.eye(n)[pos[j]], np.zeros(n_c), np.zeros(n_w))
         for k in range(n_c):
             s = self._suffix(k)
@@ -326,4 +331,4 @@ class CornerModel:
             rows["force" + s] = (np.zeros(n), np.eye(n_c)[k], np.zeros(n_w))
         outputs = tuple(OutputMap(sig, *(np.atleast_2d(r).astype(float) for r in rows[name]))
                         for name, sig in self.signal_meta(limits).items())
-        return LinearPlant(A=A, B=B, E=E, state_names=self.state_names, outputs=outputs)
+        return LinearPlant(A=A, B=B, Bw=Bw, state_names=self.state_names, outputs=outputs)

@@ -26,13 +26,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Literal
 
 import numpy as np
 
-from suspctl.vehicles.presets import PresetSpec
-from suspctl.config.base import Positive, Section
 from suspctl.vehicles.corners import CornerModel, Corners
+from suspctl.vehicles.spec import VehicleSpec, parameter, vehicle_spec
 
 WHEELS = ("fl", "fr", "rl", "rr")
 
@@ -45,84 +43,31 @@ PRESETS: dict[str, dict[str, float]] = {
 }
 
 
-class FullCarParams(Section):
-    M: Positive | None = None
-    """Body mass (kg)."""
-    Ix: Positive | None = None
-    """Roll moment of inertia (kg·m²)."""
-    Iy: Positive | None = None
-    """Pitch moment of inertia (kg·m²)."""
-    m1: Positive | None = None
-    """Unsprung masses (kg), front left, front right, rear left, rear right."""
-    m2: Positive | None = None
-    m3: Positive | None = None
-    m4: Positive | None = None
-    k1: Positive | None = None
-    """Suspension stiffnesses (N/m), same wheel order."""
-    k2: Positive | None = None
-    k3: Positive | None = None
-    k4: Positive | None = None
-    b1: Positive | None = None
-    """Suspension damping (N·s/m), same wheel order."""
-    b2: Positive | None = None
-    b3: Positive | None = None
-    b4: Positive | None = None
-    kt1: Positive | None = None
-    """Tire stiffnesses (N/m), same wheel order."""
-    kt2: Positive | None = None
-    kt3: Positive | None = None
-    kt4: Positive | None = None
-    a: Positive | None = None
-    """Front axle to centre of mass (m)."""
-    b: Positive | None = None
-    """Rear axle to centre of mass (m)."""
-    c: Positive | None = None
-    """Centre of mass to the left wheels (m)."""
-    d: Positive | None = None
-    """Centre of mass to the right wheels (m)."""
-
-
-class FullCarSpec(PresetSpec):
-    """``vehicle:`` of a full-car experiment: a preset and/or explicit params."""
-
-    presets = PRESETS
-
-    model: Literal["full_car"]
-    preset: Literal["sect_7_2"] | None = None
-    params: FullCarParams = FullCarParams()
-    g: Positive = 9.81
-
-
-
-    def build(self) -> "FullCar":
-        return FullCar(g=self.g, **self.resolved())
-
-
 @dataclass(frozen=True)
 class FullCar(CornerModel):
-    M: float
-    Ix: float
-    Iy: float
-    m1: float
-    m2: float
-    m3: float
-    m4: float
-    k1: float
-    k2: float
-    k3: float
-    k4: float
-    b1: float
-    b2: float
-    b3: float
-    b4: float
-    kt1: float
-    kt2: float
-    kt3: float
-    kt4: float
-    a: float
-    b: float
-    c: float
-    d: float
+    M: float = parameter("body mass", "kg")
+    Ix: float = parameter("roll moment of inertia", "kg·m²")
+    Iy: float = parameter("pitch moment of inertia", "kg·m²")
+    m1: float = parameter("unsprung mass, front left", "kg")
+    m2: float = parameter("unsprung mass, front right", "kg")
+    m3: float = parameter("unsprung mass, rear left", "kg")
+    m4: float = parameter("unsprung mass, rear right", "kg")
+    k1: float = parameter("suspension stiffness, front left", "N/m")
+    k2: float = parameter("suspension stiffness, front right", "N/m")
+    k3: float = parameter("suspension stiffness, rear left", "N/m")
+    k4: float = parameter("suspension stiffness, rear right", "N/m")
+    b1: float = parameter("suspension damping, front left", "N·s/m")
+    b2: float = parameter("suspension damping, front right", "N·s/m")
+    b3: float = parameter("suspension damping, rear left", "N·s/m")
+    b4: float = parameter("suspension damping, rear right", "N·s/m")
+    kt1: float = parameter("tire stiffness, front left", "N/m")
+    kt2: float = parameter("tire stiffness, front right", "N/m")
+    kt3: float = parameter("tire stiffness, rear left", "N/m")
+    kt4: float = parameter("tire stiffness, rear right", "N/m")
+    a: float = parameter("front axle to centre of mass", "m")
+    b: float = parameter("rear axle to centre of mass", "m")
+    c: float = parameter("centre of mass to the left wheels", "m")
+    d: float = parameter("centre of mass to the right wheels", "m")
     g: float
 
     axes = (("heave", "z", "z̈"), ("pitch", "θ", "θ̈"), ("roll", "φ", "φ̈"))
@@ -154,3 +99,8 @@ class FullCar(CornerModel):
             be=self._per_wheel("b"), bc=self._per_wheel("b"),  # linear dampers Fdi = bi·Δẏi
             kt=self._per_wheel("kt"), bt=np.zeros(4),
         )
+
+
+@vehicle_spec("full_car", FullCar, PRESETS)
+class FullCarSpec(VehicleSpec):
+    """``vehicle:`` of a full-car experiment: a preset and/or explicit params."""

@@ -30,20 +30,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Literal
 
 import numpy as np
 
-from suspctl.vehicles.presets import PresetSpec
-from suspctl.config.base import NonNegative, Positive, Section
 from suspctl.vehicles.corners import CornerModel, Corners, ExternalForce, SineForce
+from suspctl.vehicles.spec import VehicleSpec, parameter, vehicle_spec
 
 PRESETS: dict[str, dict[str, float]] = {
     # Sect. 4.2 and Table 5.1 (also Sect. 6.3 with its nominal M, I).
     "sect_4_2": dict(M=1200.0, I=600.0, mf=100.0, mr=100.0, kf1=15000.0, kr1=15000.0,
                      knf1=1000.0, knr1=1000.0, kf2=200000.0, kr2=150000.0, bf2=1500.0,
                      br2=2000.0, be=1500.0, bc=1200.0, a=1.2, b=1.5),
-    # Table 7.1 (Sect. 7.1). Its damper entries are scrambled; SCENARIOS.md decides
+    # Table 7.1 (Sect. 7.1). Its damper entries are scrambled; docs/scenarios.md (Sect. 7.1, decision 1) decides
     # be1 = be2 = 2500 N·s/m (linear: be = bc) and tire damping bt1 = bt2 = 1000 N·s/m;
     # one tire stiffness kt = 200000 N/m on both axles.
     "table_7_1": dict(M=1200.0, I=600.0, mf=100.0, mr=100.0, kf1=15000.0, kr1=15000.0,
@@ -52,81 +50,24 @@ PRESETS: dict[str, dict[str, float]] = {
 }
 
 
-class HalfCarParams(Section):
-    M: Positive | None = None
-    """Body mass (kg)."""
-    I: Positive | None = None
-    """Pitch moment of inertia (kg·m²)."""
-    mf: Positive | None = None
-    """Front unsprung mass (kg)."""
-    mr: Positive | None = None
-    """Rear unsprung mass (kg)."""
-    kf1: Positive | None = None
-    """Front spring, linear coefficient (N/m)."""
-    kr1: Positive | None = None
-    """Rear spring, linear coefficient (N/m)."""
-    knf1: NonNegative | None = None
-    """Front spring, cubic coefficient (N/m³)."""
-    knr1: NonNegative | None = None
-    """Rear spring, cubic coefficient (N/m³)."""
-    kf2: Positive | None = None
-    """Front tire stiffness (N/m)."""
-    kr2: Positive | None = None
-    """Rear tire stiffness (N/m)."""
-    bf2: NonNegative | None = None
-    """Front tire damping (N·s/m)."""
-    br2: NonNegative | None = None
-    """Rear tire damping (N·s/m)."""
-    be: Positive | None = None
-    """Suspension damping in extension, Δẏ > 0, both axles (N·s/m)."""
-    bc: Positive | None = None
-    """Suspension damping in compression, Δẏ ≤ 0, both axles (N·s/m)."""
-    a: Positive | None = None
-    """Front axle to centre of mass (m)."""
-    b: Positive | None = None
-    """Rear axle to centre of mass (m)."""
-
-
-class HalfCarSpec(PresetSpec):
-    """``vehicle:`` of a half-car experiment: a preset and/or explicit params."""
-
-    presets = PRESETS
-
-    model: Literal["half_car"]
-    preset: Literal["sect_4_2", "table_7_1"] | None = None
-    params: HalfCarParams = HalfCarParams()
-    g: Positive = 9.81
-    """g = 9.8 gives the book's static loads 7513.3 N / 6206.7 N (Sect. 4.2)."""
-    friction_heave: SineForce | None = None
-    """Fl of (1.6) (N); Sect. 6.3: 50·sin(6πt). None: neglected, as in Sects. 4.2, 5.1, 7.1."""
-    friction_pitch: SineForce | None = None
-    """Fφ of (1.6) (N·m); Sect. 6.3: 50·sin(6πt)."""
-
-
-
-    def build(self) -> "HalfCar":
-        return HalfCar(g=self.g, friction_heave=self.friction_heave,
-                       friction_pitch=self.friction_pitch, **self.resolved())
-
-
 @dataclass(frozen=True)
 class HalfCar(CornerModel):
-    M: float
-    I: float
-    mf: float
-    mr: float
-    kf1: float
-    kr1: float
-    knf1: float
-    knr1: float
-    kf2: float
-    kr2: float
-    bf2: float
-    br2: float
-    be: float
-    bc: float
-    a: float
-    b: float
+    M: float = parameter("body mass", "kg")
+    I: float = parameter("pitch moment of inertia", "kg·m²")
+    mf: float = parameter("front unsprung mass", "kg")
+    mr: float = parameter("rear unsprung mass", "kg")
+    kf1: float = parameter("front spring, linear coefficient", "N/m")
+    kr1: float = parameter("rear spring, linear coefficient", "N/m")
+    knf1: float = parameter("front spring, cubic coefficient", "N/m³", zero_allowed=True)
+    knr1: float = parameter("rear spring, cubic coefficient", "N/m³", zero_allowed=True)
+    kf2: float = parameter("front tire stiffness", "N/m")
+    kr2: float = parameter("rear tire stiffness", "N/m")
+    bf2: float = parameter("front tire damping", "N·s/m", zero_allowed=True)
+    br2: float = parameter("rear tire damping", "N·s/m", zero_allowed=True)
+    be: float = parameter("suspension damping in extension, Δẏ > 0, both axles", "N·s/m")
+    bc: float = parameter("suspension damping in compression, Δẏ ≤ 0, both axles", "N·s/m")
+    a: float = parameter("front axle to centre of mass", "m")
+    b: float = parameter("rear axle to centre of mass", "m")
     g: float
     friction_heave: ExternalForce | None = None
     friction_pitch: ExternalForce | None = None
@@ -175,3 +116,14 @@ class HalfCar(CornerModel):
         """The inverse: u1 = (b·uz + uφ)/(a + b), u2 = (a·uz − uφ)/(a + b)."""
         ab = self.a + self.b
         return (self.b * uz + u_phi) / ab, (self.a * uz - u_phi) / ab
+
+
+@vehicle_spec("half_car", HalfCar, PRESETS)
+class HalfCarSpec(VehicleSpec):
+    """``vehicle:`` of a half-car experiment: a preset and/or explicit params; g = 9.8
+    gives the book's static loads 7513.3 N / 6206.7 N (Sect. 4.2)."""
+
+    friction_heave: SineForce | None = None
+    """Fl of (1.6) (N); Sect. 6.3: 50·sin(6πt). None: neglected, as in Sects. 4.2, 5.1, 7.1."""
+    friction_pitch: SineForce | None = None
+    """Fφ of (1.6) (N·m); Sect. 6.3: 50·sin(6πt)."""

@@ -1,7 +1,7 @@
 """A linear plant as a VehicleModel, so the nonlinear engine can simulate it too (with a
 saturated, delayed, faulty or hydraulic actuator, or a controller with internal state):
 
-    ẋ = A x + B u + E w,   w = disturbance(zr, żr),   s = Cs x + Ds u + Fs w,
+    ẋ = A x + B u + Bw w,   w = disturbance(zr, żr),   s = Cs x + Ds u + Fs w,
 
 e.g. the linear quarter car (2.1)–(2.2), where w = żr.
 """
@@ -10,13 +10,14 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.roads.profile import RoadProfile
 from suspctl.vehicles.linear_plant import LinearPlant
-from suspctl.vehicles.signals import Signal
+from suspctl.vehicles.signals import Kind, Signal
 
 
 @dataclass(frozen=True)
@@ -51,10 +52,19 @@ class LinearVehicle:
         """The plant's signals, with the limits the plant was built with."""
         return {o.signal.name: o.signal for o in self.plant.outputs}
 
+    def stroke_velocity(self, x: np.ndarray) -> np.ndarray:
+        """The plant's stroke-velocity signals (m/s), one per actuator, at the state x."""
+        return self._stroke_rows @ np.asarray(x, dtype=float)
+
+    @cached_property
+    def _stroke_rows(self) -> np.ndarray:
+        return np.vstack([o.C for o in self.plant.outputs
+                          if o.signal.kind is Kind.STROKE_VELOCITY])
+
     def rhs(self, t: float, x: np.ndarray, u: np.ndarray, zr: np.ndarray,
             zr_dot: np.ndarray) -> np.ndarray:
         p = self.plant
-        return p.A @ x + p.B @ u + p.E @ self.disturbance(zr, zr_dot)
+        return p.A @ x + p.B @ u + p.Bw @ self.disturbance(zr, zr_dot)
 
     def signals(self, x: np.ndarray, u: np.ndarray, zr: np.ndarray, zr_dot: np.ndarray,
                 t: np.ndarray | None = None) -> dict[str, np.ndarray]:

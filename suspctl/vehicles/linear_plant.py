@@ -1,6 +1,6 @@
 """A vehicle model in linear state-space form, with its output signals as linear maps.
 
-ẋ = A x + B u + E w,   s = Cs x + Ds u + Fs w  for every named signal s,
+ẋ = A x + B u + Bw w,   s = Cs x + Ds u + Fs w  for every named signal s,
 
 where u are the actuator forces and w the model's disturbance (the book's road
 velocity żr for the quarter car, (2.1)–(2.2)).
@@ -29,7 +29,7 @@ class OutputMap:
 class LinearPlant:
     A: np.ndarray
     B: np.ndarray
-    E: np.ndarray
+    Bw: np.ndarray
     state_names: tuple[str, ...]
     outputs: tuple[OutputMap, ...] = field(default_factory=tuple)
     performance: str = "body_acc"

@@ -11,7 +11,7 @@ from typing import Protocol
 
 import numpy as np
 
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.vehicles.linear_plant import LinearPlant
 from suspctl.vehicles.signals import Signal
 
@@ -28,6 +28,9 @@ class VehicleModel(Protocol):
 
     def signal_meta(self, limits: Limits) -> dict[str, Signal]:
         """The named outputs with units and limits."""
+
+    def stroke_velocity(self, x: np.ndarray) -> np.ndarray:
+        """The stroke velocity across each actuator (n_actuators,) (m/s) at the state x."""
 
     def rhs(self, t: float, x: np.ndarray, u: np.ndarray, zr: np.ndarray,
             zr_dot: np.ndarray) -> np.ndarray:

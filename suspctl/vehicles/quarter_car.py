@@ -7,16 +7,14 @@ x4 = żu; control u (actuator force, N); disturbance w = żr (road velocity, m/s
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 
-from suspctl.vehicles.presets import PresetSpec
-from suspctl.config.base import NonNegative, Positive, Section
-from suspctl.config.limits import Limits
+from suspctl.limits import Limits
 from suspctl.roads.profile import RoadProfile
 from suspctl.vehicles.linear_plant import LinearPlant, OutputMap
 from suspctl.vehicles.signals import Kind, Signal
+from suspctl.vehicles.spec import VehicleSpec, parameter, vehicle_spec
 
 PRESETS: dict[str, dict[str, float]] = {
     # Sect. 2.1 (Table 2.1 is on a missing page; Sect. 6.1 restates it), used in 2.1, 3.1, 6.1, 8.
@@ -26,45 +24,14 @@ PRESETS: dict[str, dict[str, float]] = {
 }
 
 
-class QuarterCarParams(Section):
-    ms: Positive | None = None
-    """Sprung (body) mass (kg)."""
-    mu: Positive | None = None
-    """Unsprung (wheel) mass (kg)."""
-    ks: Positive | None = None
-    """Suspension stiffness (N/m)."""
-    cs: Positive | None = None
-    """Suspension damping (N·s/m)."""
-    kt: Positive | None = None
-    """Tire stiffness (N/m)."""
-    ct: NonNegative | None = None
-    """Tire damping (N·s/m)."""
-
-
-class QuarterCarSpec(PresetSpec):
-    """``vehicle:`` of a linear quarter-car experiment: a preset and/or explicit params."""
-
-    presets = PRESETS
-
-    model: Literal["quarter_car"]
-    preset: Literal["sect_2_1", "table_6_1"] | None = None
-    params: QuarterCarParams = QuarterCarParams()
-    g: Positive = 9.81
-
-
-
-    def build(self) -> "QuarterCar":
-        return QuarterCar(g=self.g, **self.resolved())
-
-
 @dataclass(frozen=True)
 class QuarterCar:
-    ms: float
-    mu: float
-    ks: float
-    cs: float
-    kt: float
-    ct: float
+    ms: float = parameter("sprung (body) mass", "kg")
+    mu: float = parameter("unsprung (wheel) mass", "kg")
+    ks: float = parameter("suspension stiffness", "N/m")
+    cs: float = parameter("suspension damping", "N·s/m")
+    kt: float = parameter("tire stiffness", "N/m")
+    ct: float = parameter("tire damping", "N·s/m", zero_allowed=True)
     g: float
 
     disturbance_label = "żr"
@@ -90,7 +57,7 @@ class QuarterCar:
             [ks / mu, -kt / mu, cs / mu, -(cs + ct) / mu],
         ])
         B = np.array([[0.0], [0.0], [1.0 / ms], [-1.0 / mu]])
-        E = np.array([[0.0], [-1.0], [0.0], [ct / mu]])
+        Bw = np.array([[0.0], [-1.0], [0.0], [ct / mu]])
         x2max = limits.tire_deflection_max or self.static_tire_deflection()
 
         def row(c, d=0.0):
@@ -108,7 +75,12 @@ class QuarterCar:
              row([0, 0, 1.0, -1.0])),
         ]
         return LinearPlant(
-            A=A, B=B, E=E,
+            A=A, B=B, Bw=Bw,
             state_names=("x1", "x2", "x3", "x4"),
             outputs=tuple(OutputMap(s, C, D, F) for s, (C, D, F) in signals),
         )
+
+
+@vehicle_spec("quarter_car", QuarterCar, PRESETS)
+class QuarterCarSpec(VehicleSpec):
+    """``vehicle:`` of a linear quarter-car experiment: a preset and/or explicit params."""

@@ -18,74 +18,35 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Literal
 
 import numpy as np
 
-from suspctl.vehicles.presets import PresetSpec
-from suspctl.config.base import NonNegative, Positive, Section
 from suspctl.vehicles.corners import CornerModel, Corners, ExternalForce, SineForce
+from suspctl.vehicles.spec import VehicleSpec, parameter, vehicle_spec
 
 _TABLE_4_1 = dict(ms=2.45, mu=1.0, ks1=900.0, kn1=10.0, kf=2500.0, bf=5.0, be=8.0, bc=7.0)
 PRESETS: dict[str, dict[str, float]] = {
     # Table 4.1 (Sect. 4.1 bench). bf is printed 1000 Ns/m; Table 5.3 gives 5 Ns/m for the
-    # same bench, and SCENARIOS.md decides 5.
+    # same bench, and docs/scenarios.md (Sect. 4.1) decides 5.
     "table_4_1": _TABLE_4_1,
     # Table 5.3 (Sect. 5.2): the same bench, but only ms ∈ [2, 3] kg is given and mu not at
     # all; the true ms is taken as Table 4.1's 2.45 kg (inside the range) and mu = 1 kg
-    # (SCENARIOS.md decision). The controller's initial estimate of 2 kg is its own.
+    # (docs/scenarios.md, Sect. 5.2). The controller's initial estimate of 2 kg is its own.
     "table_5_3": _TABLE_4_1,
 }
 
 
-class QuarterCarNonlinearParams(Section):
-    ms: Positive | None = None
-    """Sprung mass (kg)."""
-    mu: Positive | None = None
-    """Unsprung mass (kg)."""
-    ks1: Positive | None = None
-    """Linear spring coefficient (N/m)."""
-    kn1: NonNegative | None = None
-    """Cubic spring coefficient (N/m³; the book prints N/m)."""
-    kf: Positive | None = None
-    """Tire stiffness (N/m)."""
-    bf: NonNegative | None = None
-    """Tire damping (N·s/m)."""
-    be: Positive | None = None
-    """Damping in extension, Δ̇ > 0 (N·s/m)."""
-    bc: Positive | None = None
-    """Damping in compression, Δ̇ ≤ 0 (N·s/m)."""
-
-
-class QuarterCarNonlinearSpec(PresetSpec):
-    """``vehicle:`` of a nonlinear quarter-car experiment: a preset and/or explicit params."""
-
-    presets = PRESETS
-
-    model: Literal["quarter_car_nonlinear"]
-    preset: Literal["table_4_1", "table_5_3"] | None = None
-    params: QuarterCarNonlinearParams = QuarterCarNonlinearParams()
-    g: Positive = 9.81
-    disturbance_force: SineForce | None = None
-    """fΔ of (4.1) / Fl of (5.25) on the sprung mass (N); None: no external force."""
-
-
-
-    def build(self) -> "QuarterCarNonlinear":
-        return QuarterCarNonlinear(g=self.g, disturbance_force=self.disturbance_force,
-                                   **self.resolved())
-
-
 @dataclass(frozen=True)
 class QuarterCarNonlinear(CornerModel):
-    ms: float
-    mu: float
-    ks1: float
-    kn1: float
-    kf: float
-    bf: float
-    be: float
-    bc: float
+    ms: float = parameter("sprung mass", "kg")
+    mu: float = parameter("unsprung mass", "kg")
+    ks1: float = parameter("linear spring coefficient", "N/m")
+    kn1: float = parameter("cubic spring coefficient (the book prints N/m)", "N/m³",
+                           zero_allowed=True)
+    kf: float = parameter("tire stiffness", "N/m")
+    bf: float = parameter("tire damping", "N·s/m", zero_allowed=True)
+    be: float = parameter("damping in extension, Δ̇ > 0", "N·s/m")
+    bc: float = parameter("damping in compression, Δ̇ ≤ 0", "N·s/m")
     g: float
     disturbance_force: ExternalForce | None = None
 
@@ -112,3 +73,11 @@ class QuarterCarNonlinear(CornerModel):
     def external_forces(self) -> tuple[tuple[int, ExternalForce], ...]:
         """fΔ(t) on zs, if given."""
         return () if self.disturbance_force is None else ((0, self.disturbance_force),)
+
+
+@vehicle_spec("quarter_car_nonlinear", QuarterCarNonlinear, PRESETS)
+class QuarterCarNonlinearSpec(VehicleSpec):
+    """``vehicle:`` of a nonlinear quarter-car experiment: a preset and/or explicit params."""
+
+    disturbance_force: SineForce | None = None
+    """fΔ of (4.1) / Fl of (5.25) on the sprung mass (N); None: no external force."""

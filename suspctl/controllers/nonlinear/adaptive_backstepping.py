@@ -23,13 +23,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from suspctl.controllers.law import RuntimeLaw
 from suspctl.controllers.nonlinear.body_axes import BodyAxes
+from suspctl.controllers.nonlinear.body_loop import common
 from suspctl.controllers.nonlinear.projection import Projection
 from suspctl.controllers.nonlinear.reference import QuarticReference
 
 
 @dataclass(frozen=True)
-class AdaptiveBackstepping:
+class AdaptiveBackstepping(RuntimeLaw):
+    kind = "adaptive_backstepping"
+    shown_as = "law"
+
     body: BodyAxes
     reference: QuarticReference
     """[x1r, x3r] (4.73)."""
@@ -44,6 +49,12 @@ class AdaptiveBackstepping:
     projection: Projection
 
     n_states = 2
+
+    @classmethod
+    def from_parameters(cls, parameters: dict, vehicle) -> "AdaptiveBackstepping":
+        p = parameters
+        return cls(reference=QuarticReference(p["start"], p["start_rate"], p["settling_time"]),
+                   **common(p, vehicle))
 
     def initial_state(self) -> np.ndarray:
         return np.array(self.initial_estimate, dtype=float)

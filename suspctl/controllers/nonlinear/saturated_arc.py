@@ -30,14 +30,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from suspctl.controllers.law import RuntimeLaw
 from suspctl.controllers.nonlinear.anti_windup import AntiWindup
 from suspctl.controllers.nonlinear.body_axes import BodyAxes
+from suspctl.controllers.nonlinear.body_loop import common
 from suspctl.controllers.nonlinear.filtered_derivative import FilteredDerivative
 from suspctl.controllers.nonlinear.projection import Projection
 
 
 @dataclass(frozen=True)
-class SaturatedArc:
+class SaturatedArc(RuntimeLaw):
+    kind = "saturated_arc"
+    shown_as = "law"
+
     body: BodyAxes
     k_position: np.ndarray
     """[k1, k3]."""
@@ -56,6 +61,20 @@ class SaturatedArc:
     """Gain reduction ka of (5.13) (0 < ka < k2, k4)."""
     reference_filter: FilteredDerivative | None
     anti_windup: AntiWindup | None
+
+    @classmethod
+    def from_parameters(cls, parameters: dict, vehicle) -> "SaturatedArc":
+        p = parameters
+        parts = common(p, vehicle)
+        aw = p["anti_windup"]
+        return cls(
+            bound=np.asarray(p["bound"], dtype=float), epsilon=p["epsilon"], ka=p["ka"],
+            reference_filter=(None if p["reference_filter"] is None
+                              else FilteredDerivative(p["reference_filter"])),
+            anti_windup=(None if aw is None else AntiWindup(
+                ko=np.asarray(aw["ko"], dtype=float), theta0=parts["initial_estimate"],
+                kl=aw["kl"], m=aw["m"], c_minus=aw["c_minus"], c_plus=aw["c_plus"])),
+            **parts)
 
     @property
     def _n_filter(self) -> int:

@@ -4,13 +4,13 @@ Gahinet and Chilali, IEEE TAC 42(7), 1997), and its inverse (3.49).
 
 The closed loop (3.39) on [x; η] is
 
-    A_cl = [[A + B D_K C, B C_K], [B_K C, A_K]],   B_cl = [B1; 0],
+    A_cl = [[A + B D_K C, B C_K], [B_K C, A_K]],   B_cl = [Bw; 0],
     C_cl = [C1 + D1 D_K C, D1 C_K] (z1),  U_cl = [D_K C, C_K] (u),  C2_cl = [C2, 0] (z2).
 
 With X, Y (n×n), invertible N, M such that N Mᵀ = I − Y X (Remark 3.9), Π1 = [[X, I],
 [Mᵀ, 0]] and Π2 = [[I, Yᵀ], [0, Nᵀ]]:
 
-    Π2ᵀ A_cl Π1 = [[A X + B Ĉ, A + B D̂ C], [Â, Y A + B̂ C]],   Π2ᵀ B_cl = [B1; Y B1],
+    Π2ᵀ A_cl Π1 = [[A X + B Ĉ, A + B D̂ C], [Â, Y A + B̂ C]],   Π2ᵀ B_cl = [Bw; Y Bw],
     C_cl Π1 = [C1 X + D1 Ĉ, C1 + D1 D̂ C],  U_cl Π1 = [Ĉ, D̂ C],  C2_cl Π1 = [C2 X, C2],
     Π2ᵀ Π1 = [[X, I], [I, Y]],
 

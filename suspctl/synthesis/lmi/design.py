@@ -1,26 +1,47 @@
 """What every LMI design shares: the solver, scaling, and turning a solve into an artifact
 with its a-posteriori LMI certificate.
 
-A design module defines ``solve(d) -> (info, values)`` on scaled :class:`DesignData`
-(values hold the scaled variables, ``K`` the scaled gain and ``g`` = γ²) and
+A design module defines ``solve(d) -> Solution`` on scaled :class:`DesignData` (its
+values hold the scaled variables, ``K`` the scaled gain and ``g`` = γ²) and
 ``original_blocks(raw, d, values)``: its inequalities rebuilt with numpy in the original
 coordinates, whose eigenvalues are the reported margins (negative: satisfied).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
 
-from suspctl.config.limits import Limits
+from suspctl.artifacts.design import Bound, Design, LmiRecord, Status, Table
 from suspctl.controllers.linear import LinearController
-from suspctl.errors import SynthesisFailed
+from suspctl.errors import ExperimentError
+from suspctl.limits import Limits
 from suspctl.synthesis.base import ControllerSpec
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data
+from suspctl.synthesis.lmi.program import Outcome
 from suspctl.vehicles.linear_plant import LinearPlant
 
 SOLVERS = {"clarabel": "CLARABEL", "scs": "SCS"}
+
+
+@dataclass(frozen=True)
+class Solution:
+    """One design's solve: the solver's outcome, the variables' values (empty unless
+    optimal), the report tables and what else the design keeps (searched scalars…)."""
+
+    outcome: Outcome
+    values: dict = field(default_factory=dict)
+    tables: list[Table] = field(default_factory=list)
+    extras: dict = field(default_factory=dict)
+
+
+def lmi_record(outcome: Outcome, **more) -> LmiRecord:
+    """The solve's record (margins in the solver's coordinates, phase 1's optimum)."""
+    optimum = None if outcome.optimum is None else float(np.sqrt(outcome.optimum))
+    return LmiRecord(outcome.solver, outcome.solve_time, outcome.message, outcome.margins,
+                     optimum_gamma=optimum, **more)
 
 
 def lmi_margins(blocks: dict) -> dict[str, float]:
@@ -38,12 +59,11 @@ class LmiDesignSpec(ControllerSpec):
     def solver_name(self) -> str:
         return SOLVERS[self.solver]
 
-    def guaranteed_norm(self) -> dict:
-        """Which norm γ bounds: {"gamma_norm": "hinf"} or, for a finite-frequency design,
-        {"gamma_norm": "band", "band_hz": [f1, f2]}."""
-        return {"gamma_norm": "hinf"}
+    def bound(self) -> Bound:
+        """What γ bounds: the entire-frequency H∞ norm, unless the design says otherwise."""
+        return Bound()
 
-    def solve(self, d: DesignData) -> tuple[dict, dict]:
+    def solve(self, d: DesignData) -> Solution:
         raise NotImplementedError
 
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
@@ -53,7 +73,7 @@ class LmiDesignSpec(ControllerSpec):
         """The design's ``fixed_gain`` K in the scaled coordinates of ``d``."""
         K = np.atleast_2d(np.asarray(self.fixed_gain, dtype=float))
         if K.shape != d.B.shape[::-1]:
-            raise SynthesisFailed(f"fixed_gain has shape {K.shape}, the plant needs "
+            raise ExperimentError(f"fixed_gain has shape {K.shape}, the plant needs "
                                   f"{d.B.shape[::-1]}", key="fixed_gain")
         return d.scaled_gain(K)
 
@@ -68,24 +88,18 @@ class LmiDesignSpec(ControllerSpec):
         K = d.gain(values["K"]) if fixed is None else np.atleast_2d(np.asarray(fixed, float))
         return LinearController.static(K)
 
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
+    def design(self, plants, limits: Limits, **_) -> Design:
+        plant = plants.nominal
         d = self.design_data(plant, limits, self.scale)
-        info, values = self.solve(d)
-        outcome = info.pop("outcome")
-        lmi = {"solver": outcome.solver, "solve_time": outcome.solve_time,
-               "message": outcome.message, "margins_scaled": outcome.margins}
-        if outcome.optimum is not None:
-            lmi["optimum_gamma"] = float(np.sqrt(outcome.optimum))
-        artifact = {"lmi": lmi, **self.guaranteed_norm(), **info}
+        solution = self.solve(d)
+        outcome, values = solution.outcome, solution.values
+        common = {"bound": self.bound(), "tables": solution.tables, "extras": solution.extras}
         if outcome.status != "optimal":
-            return {**artifact, "status": outcome.status, "gamma": None, "gain": None,
-                    "matrices": None}
+            return Design(self.type, Status(outcome.status), lmi=lmi_record(outcome), **common)
         law = self.law(d, values)
         raw = self.design_data(plant, limits, scale=False)
-        blocks = self.original_blocks(raw, d, values)
-        lmi["margins"] = lmi_margins(blocks)
-        lmi["holds"] = bool(all(v < 0 for v in lmi["margins"].values()))
-        status = "certified" if getattr(self, "fixed_gain", None) is not None else "optimal"
-        static = law.n_states == 0
-        return {**artifact, "status": status, "gamma": float(np.sqrt(values["g"])),
-                "gain": law.Dc if static else None, "matrices": law.matrices()}
+        margins = lmi_margins(self.original_blocks(raw, d, values))
+        lmi = lmi_record(outcome, margins=margins, holds=bool(all(v < 0 for v in margins.values())))
+        status = Status.CERTIFIED if getattr(self, "fixed_gain", None) is not None else Status.OPTIMAL
+        return Design(self.type, status, gamma=float(np.sqrt(values["g"])), law=law.law(),
+                      gain=law.Dc if law.n_states == 0 else None, lmi=lmi, **common)

@@ -24,8 +24,8 @@ import cvxpy as cp
 import numpy as np
 from pydantic import Field
 
-from suspctl.config.base import Positive
-from suspctl.synthesis.lmi.design import LmiDesignSpec
+from suspctl.section import Positive
+from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
 from suspctl.synthesis.lmi.problem_data import DesignData
 from suspctl.synthesis.lmi.program import Outcome, solve_blocks
 
@@ -33,7 +33,7 @@ from suspctl.synthesis.lmi.program import Outcome, solve_blocks
 def blocks(d: DesignData, Q, Y, g, rho: float, bmat) -> dict:
     """The inequalities' matrices (each must be < 0); ``bmat`` is cp.bmat for the solve and
     np.block for the a-posteriori check in the original coordinates."""
-    n, m = d.A.shape[0], d.Bw.shape[1]
+    m = d.Bw.shape[1]
     p = d.C1.shape[0]
     AQ = d.A @ Q + d.B @ Y
     out = {"bounded_real": bmat([
@@ -53,19 +53,19 @@ def blocks(d: DesignData, Q, Y, g, rho: float, bmat) -> dict:
 class EntireHinfSpec(LmiDesignSpec):
     type: Literal["entire_hinf"]
     label: str = "Entire-frequency H∞"
-    rho: Positive = 0.9
+    rho: Positive
     """ρ, the bound of the reachable set xᵀPx ≤ ρ (Table 3.1: 0.9)."""
     fixed_gain: list[float] | None = Field(default=None, min_length=1)
     """Certify this K instead of designing one (the smallest γ it certifies)."""
 
-    def solve(self, d: DesignData) -> tuple[dict, dict]:
+    def solve(self, d: DesignData) -> Solution:
         n, m_u = d.A.shape[0], d.B.shape[1]
         if self.fixed_gain is not None:
             poles = np.linalg.eigvals(d.A + d.B @ self.scaled_fixed_gain(d))
             if np.max(poles.real) >= 0:
-                return {"outcome": Outcome("infeasible", None, self.solver_name, 0.0,
-                                           "A + B·K is not Hurwitz: no Lyapunov certificate "
-                                           "exists")}, {}
+                return Solution(Outcome("infeasible", None, self.solver_name, 0.0,
+                                        "A + B·K is not Hurwitz: no Lyapunov certificate "
+                                        "exists"))
         Q = cp.Variable((n, n), symmetric=True)
         v = {"Q": Q, "g": cp.Variable(nonneg=True),
              "Y": (self.scaled_fixed_gain(d) @ Q if self.fixed_gain is not None
@@ -74,7 +74,7 @@ class EntireHinfSpec(LmiDesignSpec):
                                        self.solver_name)
         if values:
             values["K"] = values["Y"] @ np.linalg.inv(values["Q"])
-        return {"outcome": outcome}, values
+        return Solution(outcome, values)
 
     def original_blocks(self, raw: DesignData, d: DesignData, values: dict) -> dict:
         """The same inequalities in the original coordinates (Q = Tx Q̃ Txᵀ, Y = su Ỹ Txᵀ)."""

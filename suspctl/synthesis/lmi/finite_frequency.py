@@ -5,26 +5,26 @@ entire-frequency counterpart (Controller II of Sect. 3.1.2).
 Variables: F̄ (general n×n), K̄ = K F̄, P̄1 > 0, g = γ² (minimised); every inequality is
 linear in them and K = K̄ F̄⁻¹. With Ā = A + B K, C̄ = C1 + D1 K and [X]s = X + Xᵀ:
 
-(3.28) reachable set. With D(P̄, w) = [[−[F̄]s, A F̄ + B K̄ + P̄, F̄, B1],
+(3.28) reachable set. With D(P̄, w) = [[−[F̄]s, A F̄ + B K̄ + P̄, F̄, Bw],
                                        [*, −P̄, 0, 0], [*, *, −P̄, 0], [*, *, *, −w I]],
   D(P̄1, η) < 0. By (3.13)–(3.15) (Schur, the congruence diag(F̄⁻¹, F̄⁻¹, F̄⁻¹, I),
-  Lemma 3.3 with Ψ = B1B1ᵀ/η, S = X Āᵀ and the matrix X = P1⁻¹ itself) it gives
-  Āᵀ P1 + P1 Ā + P1 B1 B1ᵀ P1 / η < 0 for P1 = F̄⁻ᵀ P̄1 F̄⁻¹: V = xᵀP1x has V̇ ≤ η wᵀw, so
+  Lemma 3.3 with Ψ = Bw Bwᵀ/η, S = X Āᵀ and the matrix X = P1⁻¹ itself) it gives
+  Āᵀ P1 + P1 Ā + P1 Bw Bwᵀ P1 / η < 0 for P1 = F̄⁻ᵀ P̄1 F̄⁻¹: V = xᵀP1x has V̇ ≤ η wᵀw, so
   from rest xᵀ P1 x ≤ η ‖w‖₂², which is ≤ ρ for ‖w‖₂² ≤ ρ/η (3.24).
 
 (3.29) band ϖ1 ≤ ω ≤ ϖ2, ϖc = (ϖ1+ϖ2)/2, P̄ Hermitian, Q̄ > 0 Hermitian:
 
     [[−Q̄, P̄ + jϖc Q̄ − F̄ᵀ, 0, 0],
-     [*, −ϖ1ϖ2 Q̄ + [A F̄ + B K̄]s, B1, F̄ᵀC1ᵀ + K̄ᵀD1ᵀ],
+     [*, −ϖ1ϖ2 Q̄ + [A F̄ + B K̄]s, Bw, F̄ᵀC1ᵀ + K̄ᵀD1ᵀ],
      [*, *, −g I, 0],
      [*, *, *, −I]] < 0,
 
   posed as [[Re, −Im], [Im, Re]] < 0 (Remark 3.6, complex_lmi.py). It is (3.10) under the
-  congruence diag(F̄, F̄, I, I) of (3.27). (3.10) is Θ + [Γ F Λ]s with Γ = [−I; Āᵀ; B1ᵀ; 0],
+  congruence diag(F̄, F̄, I, I) of (3.27). (3.10) is Θ + [Γ F Λ]s with Γ = [−I; Āᵀ; Bwᵀ; 0],
   Λ = [0, I, 0, 0]; its projection (Lemma 3.2) is the generalised KYP inequality (3.3) of
   Lemma 3.1 (Iwasaki and Hara, 2005: Ξ = [[−Q, P + jϖcQ], [*, −ϖ1ϖ2Q]], whose form in
   [jωx; x] is (ω − ϖ1)(ϖ2 − ω)·x*Qx ≥ 0 on the band) for Π = diag(I, −γ²I), hence
-  σ̄(C̄(jωI − Ā)⁻¹B1) < γ on the band. The congruence turns F̄ᵀ F F̄ into F̄ᵀ, where the
+  σ̄(C̄(jωI − Ā)⁻¹Bw) < γ on the band. The congruence turns F̄ᵀ F F̄ into F̄ᵀ, where the
   printed (3.29) has −F̄. That reading is sound too — it is Θ + [Γ' F̄ Λ]s with
   Γ' = [−I; Ā; 0; C̄], whose projection is the dual KYP inequality of the transposed
   system, of the same σ̄ — but it is not what the proof derives; we implement −F̄ᵀ. (On
@@ -37,22 +37,22 @@ linear in them and K = K̄ F̄⁻¹. With Ā = A + B K, C̄ = C1 + D1 K and [X]s
 Entire frequency (``entire_frequency_slack_hinf``). (3.10) with the Ξ of the standard KYP
 lemma, [[0, P], [P, 0]] (Q = 0), is infeasible as a strict inequality: its (1,1) block
 vanishes. A multiplier of the ẋ row fills it (Finsler's lemma with the multiplier
-[αF; F; 0]ᵀ of ẋ = Āx + B1w, α > 0 a time; after Ebihara and Hagiwara, 2004). Under the
+[αF; F; 0]ᵀ of ẋ = Āx + Bw w, α > 0 a time; after Ebihara and Hagiwara, 2004). Under the
 congruence of (3.27), with P̄2 = F̄ᵀ P2 F̄ > 0:
 
-    [[−α[F̄]s, α(A F̄ + B K̄) − F̄ᵀ + P̄2, α B1, 0],
-     [*, [A F̄ + B K̄]s, B1, F̄ᵀC1ᵀ + K̄ᵀD1ᵀ],
+    [[−α[F̄]s, α(A F̄ + B K̄) − F̄ᵀ + P̄2, α Bw, 0],
+     [*, [A F̄ + B K̄]s, Bw, F̄ᵀC1ᵀ + K̄ᵀD1ᵀ],
      [*, *, −g I, 0],
      [*, *, *, −I]] < 0,
 
-  which on ẋ = Āx + B1w reads d/dt(xᵀP2x) + |z1|² − γ²|w|² < 0: Ā is Hurwitz and
+  which on ẋ = Āx + Bw w reads d/dt(xᵀP2x) + |z1|² − γ²|w|² < 0: Ā is Hurwitz and
   ‖G‖∞ < γ. For a given K it is exact when α‖Ā‖ is small (0.1 s on the Sect. 2.1 car);
   coupled to (3.28) through F̄, γ depends on α, so the synthesis solves the grid ``alpha``
   and keeps the best (the artifact's table records γ at each α).
 
 ``pole_region`` (the practical variant), with the same F̄ and their own P̄3, P̄4 > 0:
 
-    max_real m: D(P̄3, ·) with A − m I for A and no B1 column, the dilation of
+    max_real m: D(P̄3, ·) with A − m I for A and no Bw column, the dilation of
                 (Ā − mI)X + X(Ā − mI)ᵀ < 0: every pole has Re λ < m;
     radius r:   [[−r P̄4, A F̄ + B K̄], [*, r(P̄4 − [F̄]s)]] < 0 gives Āᵀ P̄4⁻¹ Ā < r² P̄4⁻¹
                 as F̄ᵀP̄4⁻¹F̄ ⪰ [F̄]s − P̄4 (after de Oliveira, Bernussou and Geromel, 1999):
@@ -70,7 +70,7 @@ which (γ² is then within that relative distance of the optimum).
 With a gain given (``fixed_gain``), K̄ = K F̄ makes the inequalities linear in the other
 variables: their minimum is the smallest γ that K certifies by the same theorem.
 
-Every inequality reads the closed loop only through the terms (Ā F̄, B1, C̄ F̄, K F̄, C2 F̄,
+Every inequality reads the closed loop only through the terms (Ā F̄, Bw, C̄ F̄, K F̄, C2 F̄,
 F̄) of :class:`SlackTerms`. Sect. 3.2's dynamic output feedback (output_feedback.py) is the
 same theorem with those terms taken under the congruence of the linearising change of
 variables: only ``terms`` and the variables differ.
@@ -78,17 +78,18 @@ variables: only ``terms`` and the variables differ.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 import cvxpy as cp
 import numpy as np
 from pydantic import Field, model_validator
 
-from suspctl.config.base import Positive, Section
+from suspctl.section import Positive, Section
 from suspctl.controllers.linear import LinearController
 from suspctl.synthesis.lmi.complex_lmi import real_form
-from suspctl.synthesis.lmi.design import LmiDesignSpec
+from suspctl.artifacts.design import Bound, Table
+from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
 from suspctl.synthesis.lmi.problem_data import DesignData
 from suspctl.synthesis.lmi.program import solve_blocks
 
@@ -114,13 +115,13 @@ def hermitian(upper: dict, sizes: list[int], bmat):
 
 @dataclass(frozen=True)
 class SlackTerms:
-    """The closed loop ẋ = Ā x + B1 w, z1 = C̄ x, u = K x, z2 = C2 x as it enters the
+    """The closed loop ẋ = Ā x + Bw w, z1 = C̄ x, u = K x, z2 = C2 x as it enters the
     dilated inequalities with the slack F̄ (cvxpy expressions or numpy arrays)."""
 
     AF: Any
     """Ā F̄."""
     Bw: Any
-    """B1."""
+    """Bw (the disturbance input, the book's B1 of Chs. 3 and 6)."""
     CF: Any
     """C̄ F̄ (z1)."""
     UF: Any
@@ -138,7 +139,7 @@ def state_feedback_terms(d: DesignData, v: dict) -> SlackTerms:
 
 
 def dilated(t: SlackTerms, P, bmat, weight=None, shift: float = 0.0):
-    """D(P, weight) of (3.28); without the B1 column when ``weight`` is None, and with
+    """D(P, weight) of (3.28); without the Bw column when ``weight`` is None, and with
     A − shift·I in place of A (see the module docstring)."""
     n = t.F.shape[0]
     F = t.F
@@ -195,9 +196,9 @@ class SlackHinfDesign(LmiDesignSpec):
     """What the designs of Theorem 3.5 share, whatever the feedback: (3.28), (3.30)–(3.31)
     and the pole region, written on the :class:`SlackTerms` of ``terms``."""
 
-    rho: Positive = 0.9
+    rho: Positive
     """ρ, the bound of the reachable set xᵀP1x ≤ ρ (Table 3.1: 0.9)."""
-    eta: Positive = 1e4
+    eta: Positive
     """η of (3.28), V̇ ≤ η wᵀw (Table 3.1: 10000)."""
     force_constraint: bool = True
     """Constrain |u| < umax by (3.30) (Sect. 3.2 constrains only stroke and tire)."""
@@ -247,10 +248,10 @@ class SlackHinfDesign(LmiDesignSpec):
                                        [t.AF.T, region.radius * (v["P4"] - t.F - t.F.T)]])
         return out
 
-    def solve(self, d: DesignData) -> tuple[dict, dict]:
+    def solve(self, d: DesignData) -> Solution:
         return self.solve_with(d, {})
 
-    def solve_with(self, d: DesignData, constants: dict) -> tuple[dict, dict]:
+    def solve_with(self, d: DesignData, constants: dict) -> Solution:
         """One solve, with ``constants`` (e.g. α) among the variables."""
         n = self.loop_order(d)
         v = {"P1": cp.Variable((n, n), symmetric=True), "g": cp.Variable(nonneg=True),
@@ -262,7 +263,7 @@ class SlackHinfDesign(LmiDesignSpec):
             v["P4"] = cp.Variable((n, n), symmetric=True)
         outcome, values = solve_blocks(self.blocks(d, {**v, **constants}, cp.bmat), v,
                                        self.solver_name)
-        return {"outcome": outcome}, ({**values, **constants} if values else {})
+        return Solution(outcome, {**values, **constants} if values else {})
 
 
 class StateFeedbackSlack(SlackHinfDesign):
@@ -315,15 +316,14 @@ class BandPerformance(Section):
         return {"band_kyp_3_29": real_form(band_kyp(t, v, self.band_hz, bmat)),
                 "Q_positive": -real_form(v["Q"])}
 
-    def solve(self, d: DesignData) -> tuple[dict, dict]:
-        info, values = super().solve(d)
-        band = {"caption": "the band over which γ bounds σ̄ of żr → z̈s, (3.29) (the "
-                           "entire-frequency ‖T‖∞ may exceed γ)",
-                "header": ["f1 (Hz)", "f2 (Hz)"], "rows": [list(self.band_hz)]}
-        return {**info, "tables": [band]}, values
+    def solve(self, d: DesignData) -> Solution:
+        band = Table("the band over which γ bounds σ̄ of żr → z̈s, (3.29) (the "
+                     "entire-frequency ‖T‖∞ may exceed γ)", ["f1 (Hz)", "f2 (Hz)"],
+                     [list(self.band_hz)])
+        return replace(super().solve(d), tables=[band])
 
-    def guaranteed_norm(self) -> dict:
-        return {"gamma_norm": "band", "band_hz": list(self.band_hz)}
+    def bound(self) -> Bound:
+        return Bound("band", list(self.band_hz))
 
 
 class FiniteFrequencyHinfSpec(BandPerformance, StateFeedbackSlack):
@@ -348,16 +348,15 @@ class EntireFrequencySlackHinfSpec(StateFeedbackSlack):
     def performance(self, t: SlackTerms, v: dict, bmat) -> dict:
         return {"bounded_real": entire_kyp(t, v, bmat), "P2_positive": -v["P2"]}
 
-    def solve(self, d: DesignData) -> tuple[dict, dict]:
+    def solve(self, d: DesignData) -> Solution:
         rows, best = [], None
         for a in self.alpha:
-            info, values = self.solve_with(d, {"alpha": a})
-            rows.append([a, info["outcome"].status,
+            solution = self.solve_with(d, {"alpha": a})
+            values = solution.values
+            rows.append([a, solution.outcome.status,
                          float(np.sqrt(values["g"])) if values else None])
-            if values and (best is None or values["g"] < best[1]["g"]):
-                best = (info, values)
-        info, values = best or (info, {})
-        search = {"caption": "γ at each multiplier α of the bounded-real inequality "
-                             "(the least is kept)", "header": ["α (s)", "status", "γ"],
-                  "rows": rows}
-        return {**info, "tables": [search]}, values
+            if values and (best is None or values["g"] < best.values["g"]):
+                best = solution
+        search = Table("γ at each multiplier α of the bounded-real inequality (the least is "
+                       "kept)", ["α (s)", "status", "γ"], rows)
+        return replace(best or Solution(solution.outcome), tables=[search])

@@ -1,7 +1,7 @@
 """Constrained H∞ state feedback with actuator input delay, Sect. 6.1: Theorem 6.4,
 (6.31)–(6.34) (after Sun, Zhao, Li, Zhang and Gao, IEEE TIE 59(1), 2012).
 
-The closed loop (6.2) is ẋ = A x + B K x(t − d) + B1 w, z1 = C1 x + D1 K x(t − d). With
+The closed loop (6.2) is ẋ = A x + B K x(t − d) + Bw w, z1 = C1 x + D1 K x(t − d). With
 Ȳ = Y⁻¹ (a general matrix), K̄ = K Ȳᵀ, the barred symmetric matrices Ȳ X Ȳᵀ of the
 Lyapunov–Krasovskii functionals (6.10)–(6.11) and (6.14)–(6.17), [X]s = X + Xᵀ and g = γ²,
 the inequalities read (our reading of the garbled print; the derivation is Theorem 6.1's
@@ -13,11 +13,11 @@ the inequalities read (our reading of the garbled print; the derivation is Theor
      [*,             R̄1 − S̄1 + α[AȲᵀ]s,      S̄1 + αBK̄    ],
      [*,             *,                        −R̄1 − S̄1   ]] < 0
 
-(6.32) performance, ξ = [ζ; w], Finsler multiplier [β1Y; β2Y; 0; 0] of −ẋ + Ax + BKx_d + B1w,
+(6.32) performance, ξ = [ζ; w], Finsler multiplier [β1Y; β2Y; 0; 0] of −ẋ + Ax + BKx_d + Bw w,
 and the generalised-KYP term M = Fᵀ(Φ⊗P + Ψ⊗Q)F of the band ϖ1 ≤ ω ≤ ϖ2 (ϖc = (ϖ1+ϖ2)/2):
 
-    [[d²S̄2 − Q̄ − β1[Ȳ]s,  P̄2 + P̄ + jϖcQ̄ + β1AȲᵀ − β2Ȳ,  β1BK̄,          β1B1,  0      ],
-     [*,                    R̄2 − S̄2 − ϖ1ϖ2Q̄ + β2[AȲᵀ]s,   S̄2 + β2BK̄,     β2B1,  ȲC1ᵀ   ],
+    [[d²S̄2 − Q̄ − β1[Ȳ]s,  P̄2 + P̄ + jϖcQ̄ + β1AȲᵀ − β2Ȳ,  β1BK̄,          β1Bw,  0      ],
+     [*,                    R̄2 − S̄2 − ϖ1ϖ2Q̄ + β2[AȲᵀ]s,   S̄2 + β2BK̄,     β2Bw,  ȲC1ᵀ   ],
      [*,                    *,                              −R̄2 − S̄2,     0,     K̄ᵀD1ᵀ ],
      [*,                    *,                              *,              −g I,  0      ],
      [*,                    *,                              *,              *,     −I     ]] < 0
@@ -65,10 +65,13 @@ import cvxpy as cp
 import numpy as np
 from pydantic import Field, model_validator
 
-from suspctl.config.base import Positive
+from suspctl.section import Positive
 from suspctl.evaluation.delay_stability import DelayedLoop, certify_delayed
 from suspctl.synthesis.lmi.complex_lmi import real_form
-from suspctl.synthesis.lmi.design import LmiDesignSpec
+from suspctl.actuators.delayed import DelayedSpec
+from suspctl.artifacts.design import Bound, Table
+from suspctl.synthesis.base import given_once
+from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
 from suspctl.synthesis.lmi.problem_data import DesignData
 from suspctl.synthesis.lmi.program import solve_blocks
 
@@ -154,7 +157,7 @@ def printed_p2(d: DesignData, v: dict, rho: float) -> np.ndarray:
     return 2 * M + np.max(np.linalg.eigvalsh(M)) * np.eye(M.shape[0])
 
 
-def _check_table(c: dict, delay: float) -> dict:
+def _check_table(c: dict, delay: float) -> Table:
     rows = [["rightmost root, real part (1/s)", c["max_real_part"], c["pade_max_real_part"],
              c["rightmost_abs_diff"]]]
     if c["stable"]:
@@ -164,23 +167,23 @@ def _check_table(c: dict, delay: float) -> dict:
             rows.append(["band H∞ of w → z1", c["band_hinf"]["sweep"],
                          c["band_hinf"]["pade_uniform_grid"], c["band_hinf"]["rel_diff"]])
         rows.append(["achieved norm ≤ γ", c["achieved_within_gamma"], "", ""])
-    return {"caption": f"the loop closed through the delay d = {delay * 1e3:g} ms, checked "
-                       "independently of the LMIs (evaluation/delay_stability.py)",
-            "header": ["quantity", "exact (spectral + Newton; dense sweep)",
-                       "Padé cascade (eigenvalues; SLICOT / uniform grid)", "difference"],
-            "rows": rows}
+    return Table(f"the loop closed through the delay d = {delay * 1e3:g} ms, checked "
+                 "independently of the LMIs (evaluation/delay_stability.py)",
+                 ["quantity", "exact (spectral + Newton; dense sweep)",
+                  "Padé cascade (eigenvalues; SLICOT / uniform grid)", "difference"], rows)
 
 
 class InputDelayHinfSpec(LmiDesignSpec):
     type: Literal["input_delay_hinf"]
     label: str = "H∞ with input delay"
-    delay: Positive = 0.005
-    """Actuator input delay d (s); Sect. 6.1.3: 5 ms and 20 ms."""
+    delay: Positive | None = None
+    """Actuator input delay d (s) (Sect. 6.1.3: 5 ms and 20 ms); by default the delay of
+    the controller's delayed actuator, which it must equal when both are given."""
     frequency: Literal["finite", "entire"] = "finite"
     """finite: the generalised-KYP band of (6.32); entire: (6.32) without M."""
     band_hz: list[Positive] = [4.0, 8.0]
     """[ϖ1, ϖ2] (Hz) of the finite-frequency version."""
-    rho: Positive = 0.01
+    rho: Positive
     """ρ of (6.29): the reachable-set bound (Sect. 6.1.3: 0.01)."""
     reachable_set: Literal["printed", "dissipative"] = "printed"
     """How (6.33)–(6.34) are tied to the dynamics in the finite-frequency version (module
@@ -194,20 +197,21 @@ class InputDelayHinfSpec(LmiDesignSpec):
     """Candidate β2 of (6.32) (1/s); the synthesis keeps the best."""
     time_units: list[Positive] = Field(default=[0.1, 0.03, 0.3], min_length=1)
     """T0 (s), tried in turn until Clarabel succeeds: the LMIs are solved with time in
-    units of T0 (A, B, B1, d, ϖ, α, β2 in those units), which leaves γ unchanged but not
+    units of T0 (A, B, Bw, d, ϖ, α, β2 in those units), which leaves γ unchanged but not
     the solver's path; in seconds it stalls (γ 7.71 for 7.22 at α = β2 = 10)."""
     fixed_gain: list[float] | None = Field(default=None, min_length=1)
     """Certify this K instead of designing one (the smallest γ it certifies)."""
 
-    def guaranteed_norm(self) -> dict:
+    def bound(self) -> Bound:
         """γ bounds the loop with the delay in it (checked by the delayed actuator's loop
         certificate): over the band for the finite-frequency version."""
-        band = {"gamma_norm": "band", "band_hz": list(self.band_hz)} \
-            if self.frequency == "finite" else {"gamma_norm": "hinf"}
-        return {**band, "gamma_loop": "delayed"}
+        if self.frequency == "finite":
+            return Bound("band", list(self.band_hz), loop="delayed")
+        return Bound("hinf", loop="delayed")
 
     @model_validator(mode="after")
     def _consistent(self) -> "InputDelayHinfSpec":
+        given_once(self, "delay", DelayedSpec, "delay")
         if len(self.band_hz) != 2 or self.band_hz[0] >= self.band_hz[1]:
             raise ValueError("band_hz must be [low, high] with low < high")
         if len(self.alpha) * len(self.beta2) > MAX_GRID:
@@ -226,7 +230,7 @@ class InputDelayHinfSpec(LmiDesignSpec):
                 "beta2": beta2 * T0, "band": band, "reachable_set": self.reachable_set,
                 "rho": self.rho / T0}
 
-    def solve(self, d: DesignData) -> tuple[dict, dict]:
+    def solve(self, d: DesignData) -> Solution:
         tried, best = [], None
         for alpha, beta2 in product(self.alpha, self.beta2):
             for T0 in self.time_units:
@@ -239,26 +243,26 @@ class InputDelayHinfSpec(LmiDesignSpec):
                           "gamma": float(np.sqrt(values["g"])) if values else None})
             if values and (best is None or values["g"] < best[1]["g"]):
                 best = (outcome, values)
-        info = {"search": tried, "tables": [self._search_table(tried)]}
+        search = self._search_table(tried)
         if best is None:
-            return {"outcome": outcome, **info}, {}
+            return Solution(outcome, tables=[search], extras={"search": tried})
         outcome, values = best
         T0, alpha, beta2 = values["scalars"]
         check = self._delayed_check(d, values)
-        info["tables"].append(_check_table(check, self.delay))
-        return {"outcome": outcome, **info, "delay_check": check,
-                "scalars": {"alpha": alpha, "beta1": self.beta1, "beta2": beta2,
-                            "time_unit": T0}}, values
+        return Solution(outcome, values, [search, _check_table(check, self.delay)],
+                        {"search": tried, "delay_check": check,
+                         "scalars": {"alpha": alpha, "beta1": self.beta1, "beta2": beta2,
+                                     "time_unit": T0}})
 
-    def _search_table(self, tried: list[dict]) -> dict:
+    def _search_table(self, tried: list[dict]) -> Table:
         kind = (f"finite frequency {self.band_hz[0]:g}–{self.band_hz[1]:g} Hz"
                 if self.frequency == "finite" else "entire frequency")
-        return {"caption": f"γ of Theorem 6.4 ({kind}, d = {self.delay * 1e3:g} ms, "
-                           f"reachable set {self.reachable_set}) at every searched scalar",
-                "header": ["α (1/s)", "β1", "β2 (1/s)", "γ", "time unit T0 (s)", "solver"],
-                "rows": [[r["alpha"], r["beta1"], r["beta2"], r["gamma"], r["time_unit"],
-                          r["status"] + (f" ({r['message']})" if r["message"] else "")]
-                         for r in tried]}
+        return Table(f"γ of Theorem 6.4 ({kind}, d = {self.delay * 1e3:g} ms, reachable set "
+                     f"{self.reachable_set}) at every searched scalar",
+                     ["α (1/s)", "β1", "β2 (1/s)", "γ", "time unit T0 (s)", "solver"],
+                     [[r["alpha"], r["beta1"], r["beta2"], r["gamma"], r["time_unit"],
+                       r["status"] + (f" ({r['message']})" if r["message"] else "")]
+                      for r in tried])
 
     def _delayed_check(self, d: DesignData, values: dict) -> dict:
         """The independent check of w → z1 with the delay (w and z1 are not scaled, so the

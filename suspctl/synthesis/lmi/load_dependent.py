@@ -62,17 +62,17 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 from scipy.linalg import block_diag
 
-from suspctl.config.base import Positive, Section
-from suspctl.config.limits import Limits
+from suspctl.section import Positive, Section
+from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
-from suspctl.controllers.linear import LinearController
 from suspctl.controllers.load_dependent import LoadDependentGain
-from suspctl.errors import SynthesisFailed
+from suspctl.artifacts.design import Bound, Design, LmiRecord, Status
+from suspctl.errors import ExperimentError, SynthesisFailed
 from suspctl.evaluation.generalized_h2 import generalized_h2_norm, gramian, h2_norm
 from suspctl.synthesis.lmi.design import LmiDesignSpec, lmi_margins
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data, in_coordinates
 from suspctl.synthesis.lmi.program import LmiProgram, Outcome
-from suspctl.vehicles.linear_plant import LinearPlant
+from suspctl.vehicles.plant_family import PlantFamily
 from suspctl.vehicles.signals import Kind
 
 PEAK_KINDS = (Kind.STROKE, Kind.TIRE_DEFLECTION, Kind.TIRE_LOAD, Kind.FORCE)
@@ -153,25 +153,17 @@ class PolytopicH2Spec(LmiDesignSpec):
     """True: P̄i, K̄i, Si per vertex; False: one P̄, K̄, S for the whole polytope."""
 
     load_range: Positive
-    """λ̄ (kg): ms ranges over ms_nominal ± λ̄."""
-    ms_nominal: Positive = 320.0
-    """The body mass the load varies about (the book: ms = 320 + λ kg); must be the
-    experiment vehicle's ms."""
-    road_roughness: Positive = 512e-6
-    """G0 = Gq(n0) (m³)."""
+    """λ̄ (kg): ms ranges over the vehicle's ms ± λ̄ (the book: ms = 320 + λ kg)."""
+    road_roughness: Positive
+    """G0 = Gq(n0) (m³) of the white road velocity the design assumes (Sect. 2.2: 512e−6)."""
     reference_frequency: Positive = 0.1
-    """n0 (1/m)."""
-    speed: Positive = 30.0
-    """V (m/s)."""
-    pole_region: PoleRegion = StripRegion()
+    """n0 (1/m), the reference spatial frequency of ISO 8608."""
+    speed: Positive
+    """V (m/s) of that road (Sect. 2.2: 30 m/s)."""
+    pole_region: PoleRegion
+    """Where the closed-loop poles must lie (Sect. 2.2: the strip ℘(−38, −2))."""
     check_points: int = Field(default=9, ge=2)
     """Loads λ on [−λ̄, λ̄] at which the closed loop is checked a posteriori."""
-
-    @model_validator(mode="after")
-    def _range_inside_mass(self):
-        if self.load_range >= self.ms_nominal:
-            raise ValueError("load_range must be below ms_nominal")
-        return self
 
     @property
     def disturbance_scale(self) -> float:
@@ -179,9 +171,12 @@ class PolytopicH2Spec(LmiDesignSpec):
         return float(2 * np.pi * self.reference_frequency
                      * np.sqrt(self.road_roughness * self.speed))
 
-    @property
-    def vertex_ms(self) -> tuple[float, float]:
-        return (self.ms_nominal - self.load_range, self.ms_nominal + self.load_range)
+    def vertex_ms(self, ms: float) -> tuple[float, float]:
+        """The vertices ms ∓ λ̄ about the vehicle's body mass ms."""
+        if self.load_range >= ms:
+            raise ExperimentError(f"load_range must be below the vehicle's ms = {ms:g} kg",
+                                  key="load_range")
+        return (ms - self.load_range, ms + self.load_range)
 
     # -- what a subclass changes ------------------------------------------------------------
     def imposed(self, vertices: list[DesignData], P, K, S, slack, bmat) -> dict:
@@ -214,16 +209,19 @@ class PolytopicH2Spec(LmiDesignSpec):
         out.update(self.imposed(vertices, P, K, S, slack, bmat))
         return out
 
-    def vertices(self, limits: Limits, vary, Tx: np.ndarray, su: float) -> list[DesignData]:
-        """Each vertex's data (vary(ms=msi)) in the coordinates (Tx, su)."""
-        return [in_coordinates(design_data(vary(ms=m), limits, scale=False), Tx, su,
-                               self.disturbance_scale) for m in self.vertex_ms]
+    def vertices(self, plants: PlantFamily, vertex_ms, Tx: np.ndarray,
+                 su: float) -> list[DesignData]:
+        """Each vertex's data in the coordinates (Tx, su)."""
+        return [in_coordinates(design_data(plants.vary(ms=m), plants.limits, scale=False), Tx,
+                               su, self.disturbance_scale) for m in vertex_ms]
 
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
-        if vary is None:
-            raise SynthesisFailed("the polytope's vertices need the vehicle (vary)")
-        if not np.allclose(vary(ms=self.ms_nominal).A, plant.A):
-            raise SynthesisFailed("the vehicle's ms is not ms_nominal", key="ms_nominal")
+    def design(self, plants: PlantFamily, limits: Limits, **_) -> Design:
+        plant = plants.nominal
+        if not hasattr(plants.vehicle, "ms"):
+            raise ExperimentError("the load-dependent designs are written for the quarter car",
+                                  key="type")
+        ms = plants.vehicle.ms
+        vertex_ms = self.vertex_ms(ms)
         d = design_data(plant, limits, self.scale)
         if d.C1.shape[0] != 1:
             raise SynthesisFailed("the H2 objective (2.69) is posed for a scalar z1")
@@ -239,21 +237,21 @@ class PolytopicH2Spec(LmiDesignSpec):
         outcome = self.precheck()
         if outcome is None:
             prog = LmiProgram()
-            scaled = self.vertices(limits, vary, d.Tx, d.su)
+            scaled = self.vertices(plants, vertex_ms, d.Tx, d.su)
             for name, M in self.lmis(scaled, P, K, S, g, new_slack, cp.bmat).items():
                 prog.negative(name, M)
             outcome = prog.solve(g, self.solver_name)
-        lmi = {"solver": outcome.solver, "solve_time": outcome.solve_time,
-               "message": outcome.message, "margins_scaled": outcome.margins}
-        artifact = {"lmi": lmi, "disturbance_scale": self.disturbance_scale, "gamma_norm": "h2"}
+        bound = Bound("h2", w_scale=self.disturbance_scale)
         solved = outcome.status == "optimal"
         if not solved and not self.is_given:
-            return {**artifact, "status": outcome.status, "gamma": None, "gain": None,
-                    "matrices": None}
+            return Design(self.type, Status(outcome.status), bound=bound,
+                          lmi=LmiRecord(outcome.solver, outcome.solve_time, outcome.message,
+                                        outcome.margins))
         Pv = [d.Tx @ _value(Pi) @ d.Tx.T for Pi in P]
         Kv = [d.su * _value(Ki) @ d.Tx.T for Ki in K]
-        raw = self.vertices(limits, vary, np.eye(d.A.shape[0]), 1.0)
+        raw = self.vertices(plants, vertex_ms, np.eye(d.A.shape[0]), 1.0)
         gamma = float(np.sqrt(g.value)) if solved else None
+        margins = None
         if solved:
             def original_slack(name, layout, size):
                 T = congruence(layout, d.Tx)
@@ -261,18 +259,20 @@ class PolytopicH2Spec(LmiDesignSpec):
 
             blocks = self.lmis(raw, Pv, Kv, [_value(Si) for Si in S], gamma**2,
                                original_slack, np.block)
-            lmi["margins"] = lmi_margins(blocks)
-            lmi["holds"] = bool(all(v < 0 for v in lmi["margins"].values()))
-        law = LoadDependentGain((Pv[0], Pv[-1]), (Kv[0], Kv[-1]), self.vertex_ms)
-        lmi["vertex_margins"] = self.vertexlmi_margins(raw, law)
-        lmi["over_load_range"] = self.check(law, vary, gamma)
-        K0 = law.gain(self.ms_nominal)
-        status = "optimal" if solved and not self.is_given else "certified" if solved else "given"
-        return {**artifact, "status": status, "gamma": gamma, "gain": K0,
-                "matrices": LinearController.static(K0).matrices(),
-                "load_dependent": law.to_artifact()}
+            margins = lmi_margins(blocks)
+        law = LoadDependentGain((Pv[0], Pv[-1]), (Kv[0], Kv[-1]), vertex_ms)
+        lmi = LmiRecord(outcome.solver, outcome.solve_time, outcome.message, outcome.margins,
+                        margins=margins,
+                        holds=None if margins is None else bool(all(v < 0 for v in
+                                                                    margins.values())),
+                        checks={"vertex_margins": self.vertex_lmi_margins(raw, law),
+                                "over_load_range": self.check(law, plants, ms, gamma)})
+        status = (Status.OPTIMAL if solved and not self.is_given
+                  else Status.CERTIFIED if solved else Status.GIVEN)
+        return Design(self.type, status, gamma=gamma, bound=bound, law=law.law(),
+                      gain=law.gain(ms), lmi=lmi)
 
-    def vertexlmi_margins(self, raw: list[DesignData], law: LoadDependentGain) -> dict:
+    def vertex_lmi_margins(self, raw: list[DesignData], law: LoadDependentGain) -> dict:
         """The unrelaxed blocks Xii at each vertex with its own P̄i, K̄i (original
         coordinates): necessary conditions, so a given design that fails the LMIs shows
         where. The h2 block (2.79) is left out: it holds for a large enough Si when P̄i > 0."""
@@ -282,11 +282,8 @@ class PolytopicH2Spec(LmiDesignSpec):
             out.update({f"{name}_{i + 1}": M for name, (M, _) in blocks.items() if name != "h2"})
         return lmi_margins(out)
 
-    def runtime(self, artifact: dict, vehicle):
-        """K(ms) of (2.104) at this vehicle's body mass."""
-        return LoadDependentGain.from_artifact(artifact["load_dependent"]).at(vehicle.ms)
-
-    def check(self, law: LoadDependentGain, vary, gamma: float | None) -> dict:
+    def check(self, law: LoadDependentGain, plants: PlantFamily, ms: float,
+              gamma: float | None) -> dict:
         """The closed loop with K(ms) at each load of a grid over [−λ̄, λ̄], independently
         of the LMIs: ‖T1‖2 (≤ γ1 guaranteed), ‖Tl‖G / limit (≤ 1), the poles (in the region).
 
@@ -299,8 +296,8 @@ class PolytopicH2Spec(LmiDesignSpec):
                "min_real_part": [], "in_region": [], "gain": [], "poles_real": [],
                "poles_imag": []}
         for lam in loads:
-            plant = vary(ms=self.ms_nominal + lam)
-            controller = law.at(self.ms_nominal + lam)
+            plant = plants.vary(ms=ms + lam)
+            controller = law.at(ms + lam)
             cl = close_loop(plant, controller)
             poles = np.sort_complex(cl.poles())
             out["gain"].append(controller.Dc)
@@ -333,7 +330,7 @@ def _value(X) -> np.ndarray:
 
 
 class GivenMatrices(Section):
-    """P̄1, P̄2, K̄1, K̄2 as published (vertex 1: ms = ms_nominal − λ̄)."""
+    """P̄1, P̄2, K̄1, K̄2 as published (vertex 1: ms − λ̄)."""
 
     P_bar: list[list[list[float]]] = Field(min_length=2, max_length=2)
     K_bar: list[list[float]] = Field(min_length=2, max_length=2)
@@ -384,7 +381,7 @@ class LoadDependentH2Spec(PolytopicH2Spec):
             return P, K, S
         Pg, Kg = self._given()
         if any(Pi.shape != P[0].shape for Pi in Pg) or any(Ki.shape != K[0].shape for Ki in Kg):
-            raise SynthesisFailed(f"P̄i must be {P[0].shape}, K̄i {K[0].shape}", key="given")
+            raise ExperimentError(f"P̄i must be {P[0].shape}, K̄i {K[0].shape}", key="given")
         Ti = np.linalg.inv(d.Tx)
         return ([cp.Constant(Ti @ Pi @ Ti.T) for Pi in Pg],
                 [cp.Constant(Ki @ Ti.T / d.su) for Ki in Kg], S)

@@ -28,6 +28,7 @@ and each Lyapunov matrix P = Π2⁻ᵀ P̃ Π2⁻¹, mapped to x = Tx x̃ by T =
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import ClassVar, Literal
 
 import cvxpy as cp
@@ -35,12 +36,13 @@ import numpy as np
 from pydantic import Field
 from scipy.linalg import block_diag
 
-from suspctl.config.base import Positive, Section
-from suspctl.config.limits import Limits
+from suspctl.section import Positive, Section
+from suspctl.limits import Limits
 from suspctl.controllers.linear import LinearController
 from suspctl.errors import ExperimentError
 from suspctl.synthesis.lmi import change_of_variables as cov
-from suspctl.synthesis.lmi.design import LmiDesignSpec
+from suspctl.artifacts.design import Design
+from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
 from suspctl.synthesis.lmi.finite_frequency import (BandPerformance, SlackHinfDesign,
                                                     SlackTerms)
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data
@@ -114,14 +116,16 @@ class OutputFeedback(Section):
         F = T @ r.Pi1 @ Pi2i @ T.T
         return self.inequalities(loop.slack_terms(F), v, raw.umax, np.block)
 
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
-        artifact = super().synthesize(plant, limits, vary)
-        artifact["sensors"] = {"measured": list(self.measured), "C": self.sensor_matrix(plant)}
-        if artifact["matrices"] is not None:
-            m = artifact["matrices"]
-            artifact["controller_3_36"] = {"A_K": m["Ac"], "B_K": m["Bc"], "C_K": m["Cc"],
-                                           "D_K": m["Dc"]}
-        return artifact
+    def design(self, plants, limits: Limits, **kw) -> Design:
+        design = super().design(plants, limits, **kw)
+        extras = {**design.extras, "sensors": {"measured": list(self.measured),
+                                               "C": self.sensor_matrix(plants.nominal)}}
+        if design.law is not None:
+            m = design.law.parameters
+            extras["controller_3_36"] = {"A_K": m["Ac"], "B_K": m["Bc"], "C_K": m["Cc"],
+                                         "D_K": m["Dc"]}
+        return replace(design, extras=extras,
+                       structure=f"dynamic, y = ({', '.join(self.measured)})")
 
 
 class FiniteFrequencyOutputFeedbackSpec(OutputFeedback, BandPerformance, SlackHinfDesign):
@@ -136,7 +140,7 @@ class EntireFrequencyOutputFeedbackSpec(OutputFeedback, LmiDesignSpec):
 
     type: Literal["entire_frequency_output_feedback"]
     label: str = "Entire-frequency H∞ output feedback"
-    rho: Positive = 0.9
+    rho: Positive
     """ρ of (3.48): the constraints hold while V ≤ ρ, i.e. from rest for ‖w‖₂² ≤ ρ/γ²."""
     force_constraint: bool = True
     """Also constrain |u| < umax on V ≤ ρ, as (3.30)."""
@@ -160,8 +164,7 @@ class EntireFrequencyOutputFeedbackSpec(OutputFeedback, LmiDesignSpec):
         out["Pc_positive"] = -t.F
         return out
 
-    def solve(self, d: DesignData) -> tuple[dict, dict]:
+    def solve(self, d: DesignData) -> Solution:
         v = {"g": cp.Variable(nonneg=True), **self.structure_variables(d)}
-        outcome, values = solve_blocks(self.inequalities(self.terms(d, v), v, d.umax, cp.bmat),
-                                       v, self.solver_name)
-        return {"outcome": outcome}, values
+        return Solution(*solve_blocks(self.inequalities(self.terms(d, v), v, d.umax, cp.bmat),
+                                      v, self.solver_name))

@@ -2,8 +2,9 @@
 
 The performance output z1 = C1 x + D1 u (body acceleration), the constrained outputs
 z2 = C2 x (each row a limited stroke or tire signal divided by its limit, so |z2_i| ≤ 1
-is the constraint (2.10)), the force limit umax, the disturbance input Bw, and for an
-output feedback the measured outputs y = Cy x (Sect. 3.2, (3.35)).
+is the constraint (2.10)), the force limit umax, the disturbance input Bw (the book
+writes B1 in Chs. 3 and 6), and for an output feedback the measured outputs y = Cy x
+(Sect. 3.2, (3.35)).
 
 Scaling (x = Tx·x̃, u = su·ũ, w and z1 unscaled, so every H∞ bound γ is unchanged): the
 state is scaled by the limits of the signals that measure it and the force by umax. The
@@ -17,8 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspctl.config.limits import Limits
-from suspctl.errors import SynthesisFailed
+from suspctl.limits import Limits
+from suspctl.errors import ExperimentError, SynthesisFailed
 from suspctl.vehicles.linear_plant import LinearPlant
 from suspctl.vehicles.signals import Kind
 
@@ -55,7 +56,8 @@ def design_data(plant: LinearPlant, limits: Limits, scale: bool = True,
     rows = [o.C / o.signal.limit for o in plant.outputs
             if o.signal.kind in _CONSTRAINED and o.signal.limit is not None]
     if limits.force_max is None:
-        raise SynthesisFailed("the constrained designs need limits.force_max (umax)")
+        raise ExperimentError("the constrained designs need the actuator limit umax",
+                              key="limits.force_max")
     umax = float(limits.force_max)
     C2 = np.vstack(rows)
     n = plant.n_states
@@ -68,7 +70,7 @@ def design_data(plant: LinearPlant, limits: Limits, scale: bool = True,
         Tx, su = np.diag(t), umax
     else:
         Tx, su = np.eye(n), 1.0
-    raw = DesignData(A=plant.A, B=plant.B, Bw=plant.E, C1=perf.C, D1=perf.D, C2=C2,
+    raw = DesignData(A=plant.A, B=plant.B, Bw=plant.Bw, C1=perf.C, D1=perf.D, C2=C2,
                      umax=umax, Tx=np.eye(n), su=1.0, Cy=Cy)
     return in_coordinates(raw, Tx, su)
 

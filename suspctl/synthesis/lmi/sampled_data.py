@@ -16,8 +16,8 @@ vertex i of the polytope (6.43) (common P̄, Q̄, K̄; a free (2n + m) × n matr
         [*,                                *,              −Q̄,      0    ],
         [*,                                *,              *,        −I   ]] < 0,
 
-    Ψ̄1i = [[A_iP̄ + P̄A_iᵀ, B_iK̄, B1i], [*, 0, 0], [*, *, 0]],  Ψ5 = diag(0, 0, −g I),
-    Φ̄1i = [A_iP̄, B_iK̄, B1i],  Φ̄2i = [C1iP̄, D1iK̄, 0];
+    Ψ̄1i = [[A_iP̄ + P̄A_iᵀ, B_iK̄, Bw_i], [*, 0, 0], [*, *, 0]],  Ψ5 = diag(0, 0, −g I),
+    Φ̄1i = [A_iP̄, B_iK̄, Bw_i],  Φ̄2i = [C1iP̄, D1iK̄, 0];
 
 (6.69) [[−I, √ρ {C2i}_j P̄], [*, −P̄]] < 0 (each row of C2 divided by its limit, so
 {z2,max}_j = 1), j = 1, 2; (6.70) [[−I, √ρ K̄], [*, −umax² P̄]] < 0; P̄, Q̄ > 0.
@@ -60,17 +60,21 @@ from typing import Literal
 
 import cvxpy as cp
 import numpy as np
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 
-from suspctl.config.base import Name, Positive
-from suspctl.config.limits import Limits
+from suspctl.section import Name, Positive
+from suspctl.limits import Limits
 from suspctl.controllers.linear import LinearController
-from suspctl.errors import SynthesisFailed
+from suspctl.actuators.sampled import SampledSpec
+from suspctl.artifacts.design import Design, LmiRecord, Status
+from suspctl.errors import ExperimentError
 from suspctl.evaluation.sampled_stability import sampled_certificate
-from suspctl.synthesis.lmi.design import LmiDesignSpec
+from suspctl.synthesis.base import given_once
+from suspctl.synthesis.lmi.design import LmiDesignSpec, lmi_margins
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data
 from suspctl.synthesis.lmi.program import LmiProgram, Outcome
 from suspctl.vehicles.linear_plant import LinearPlant
+from suspctl.vehicles.plant_family import PlantFamily
 
 MAX_EPSILON = 16
 """The most ε candidates one synthesis may solve."""
@@ -175,9 +179,11 @@ def _bisect(prog: LmiProgram, g: cp.Variable, failed: Outcome) -> Outcome:
 class SampledDataHinfSpec(LmiDesignSpec):
     type: Literal["sampled_data_hinf"]
     label: str = "Sampled-data H∞"
-    period: Positive = 0.01
-    """h (s): the bound of every sampling interval t_{k+1} − t_k (Assumption 1)."""
-    rho: Positive = 1.0
+    period: Positive | None = None
+    """h (s): the bound of every sampling interval t_{k+1} − t_k (Assumption 1); by
+    default the period of the controller's sampled actuator, which it must equal when both
+    are given."""
+    rho: Positive
     """ρ of (6.69)–(6.70) (Sect. 6.2.3: 1)."""
     epsilon: list[Positive] = Field(default=[1.0], min_length=1, max_length=MAX_EPSILON)
     """Candidate ε of the bound −P̄Q̄⁻¹P̄ ⪯ ε²Q̄ − 2εP̄ (printed: ε = 1); the best is kept."""
@@ -186,6 +192,11 @@ class SampledDataHinfSpec(LmiDesignSpec):
     6.2.3: ms: [873, 1073], mu: [104, 124]); empty: the nominal plant only."""
     fixed_gain: list[float] | None = Field(default=None, min_length=1)
     """Certify this K instead of designing one (the smallest γ it certifies)."""
+
+    @model_validator(mode="after")
+    def _period_once(self) -> "SampledDataHinfSpec":
+        given_once(self, "period", SampledSpec, "period")
+        return self
 
     @field_validator("polytope")
     @classmethod
@@ -196,34 +207,36 @@ class SampledDataHinfSpec(LmiDesignSpec):
         return v
 
     # -- the design points --------------------------------------------------------------
-    def vertex_plants(self, plant: LinearPlant, vary) -> dict[str, LinearPlant]:
+    def vertex_plants(self, plants: PlantFamily) -> dict[str, LinearPlant]:
         """The plants the LMIs are imposed on, by name ("nominal", or e.g. "ms=873,mu=104")."""
         if not self.polytope:
-            return {"nominal": plant}
-        if vary is None:
-            raise SynthesisFailed("a polytopic design needs the vehicle (vary)", key="polytope")
+            return {"nominal": plants.nominal}
         names = list(self.polytope)
         for name in names:
-            lo, hi = (vary(**{name: x}) for x in self.polytope[name])
-            if all(np.array_equal(getattr(lo, M), getattr(hi, M)) for M in "ABE"):
-                raise SynthesisFailed(f"{name} does not change the plant (not a parameter "
-                                      "of this vehicle?)", key=f"polytope.{name}")
+            try:
+                lo, hi = (plants.vary(**{name: x}) for x in self.polytope[name])
+            except ExperimentError as e:
+                raise ExperimentError(e.reason, key=f"polytope.{name}") from None
+            if all(np.array_equal(getattr(lo, M), getattr(hi, M)) for M in ("A", "B", "Bw")):
+                raise ExperimentError(f"{name} does not change the plant",
+                                      key=f"polytope.{name}")
         out = {}
         for corner in product(*(self.polytope[k] for k in names)):
             values = dict(zip(names, corner))
-            out[",".join(f"{k}={x:g}" for k, x in values.items())] = vary(**values)
+            out[",".join(f"{k}={x:g}" for k, x in values.items())] = plants.vary(**values)
         return out
 
     # -- synthesis ----------------------------------------------------------------------
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
-        plants = self.vertex_plants(plant, vary)
+    def design(self, family: PlantFamily, limits: Limits, **_) -> Design:
+        plant = family.nominal
+        plants = self.vertex_plants(family)
         ref = design_data(plant, limits, self.scale)
         raw = {k: design_data(p, limits, scale=False) for k, p in plants.items()}
         scaled = {k: in_scaling(r, ref) for k, r in raw.items()}
         K_fixed = (None if self.fixed_gain is None
                    else np.atleast_2d(np.asarray(self.fixed_gain, dtype=float)))
         if K_fixed is not None and K_fixed.shape != (plant.n_inputs, plant.n_states):
-            raise SynthesisFailed(f"fixed_gain has shape {K_fixed.shape}, the plant needs "
+            raise ExperimentError(f"fixed_gain has shape {K_fixed.shape}, the plant needs "
                                   f"{(plant.n_inputs, plant.n_states)}", key="fixed_gain")
         search, best, elapsed = [], None, 0.0
         for eps in self.epsilon:
@@ -235,24 +248,23 @@ class SampledDataHinfSpec(LmiDesignSpec):
                 best = (outcome, values)
         if best is not None:
             outcome, values = best
-        lmi = {"solver": outcome.solver, "solve_time": elapsed, "message": outcome.message,
-               "margins_scaled": outcome.margins}
-        artifact = {"lmi": lmi, "search": search, "period": self.period,
-                    "vertices": list(plants)}
+        extras = {"search": search, "period": self.period, "vertices": list(plants)}
         if best is None:
-            return {**artifact, "status": outcome.status, "gamma": None, "gain": None,
-                    "matrices": None}
+            return Design(self.type, Status(outcome.status), bound=self.bound(),
+                          lmi=LmiRecord(outcome.solver, elapsed, outcome.message,
+                                        outcome.margins), extras=extras)
         K = ref.gain(values["K"]) if K_fixed is None else K_fixed
         gamma = float(np.sqrt(values["g"]))
-        margins = {k: float(np.max(np.linalg.eigvalsh((M + M.T) / 2)))
-                   for k, M in self.original_blocks(raw, ref, values).items()}
-        lmi.update(margins=margins, holds=bool(all(x < 0 for x in margins.values())))
+        margins = lmi_margins(self.original_blocks(raw, ref, values))
+        lmi = LmiRecord(outcome.solver, elapsed, outcome.message, outcome.margins,
+                        margins=margins, holds=bool(all(x < 0 for x in margins.values())))
         covered = {"nominal": plant, **plants}
         sampled = {k: sampled_certificate(p, K, self.period, gamma if k in plants else None)
                    for k, p in covered.items()}
-        return {**artifact, "status": "optimal" if K_fixed is None else "certified",
-                "gamma": gamma, "gain": K, "scalars": {"epsilon": values["epsilon"]},
-                "sampled_loop": sampled, "matrices": LinearController.static(K).matrices()}
+        return Design(self.type, Status.OPTIMAL if K_fixed is None else Status.CERTIFIED,
+                      gamma=gamma, bound=self.bound(), law=LinearController.static(K).law(),
+                      gain=K, lmi=lmi, extras={**extras, "scalars": {"epsilon": values["epsilon"]},
+                                               "sampled_loop": sampled})
 
     def _solve_at(self, vertices: dict[str, DesignData], ref: DesignData, eps: float,
                   K_fixed) -> tuple[Outcome, dict]:

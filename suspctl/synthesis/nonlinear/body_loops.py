@@ -1,24 +1,19 @@
 """What the body-loop designs of Sects. 4.2 and 5.1 share: the unknown mass and inertia
 they adapt (θ1 = 1/M, θ2 = 1/I with projection sets and initial estimates, Tables 4.3 and
 5.2), the loop gains k1…k4, the spring and damper model the compensation uses, the check
-that the plant is the half car, and an artifact that holds the law's parameters instead
-of matrices (so the pipeline runs the RK4 engine and skips the linear certificates)."""
+that the plant is the half car, and a design whose law holds these parameters (the RK4
+engine runs it; there is no linear certificate)."""
 
 from __future__ import annotations
 
-import dataclasses
+from typing import ClassVar
 
-import numpy as np
 from pydantic import Field, field_validator, model_validator
 
-from suspctl.config.base import Positive, Section
-from suspctl.config.limits import Limits
-from suspctl.controllers.nonlinear.body_axes import BodyAxes
-from suspctl.controllers.nonlinear.projection import Projection
+from suspctl.artifacts.design import Design, Law, Status
 from suspctl.errors import ExperimentError
+from suspctl.section import Positive, Section
 from suspctl.synthesis.base import ControllerSpec
-from suspctl.vehicles.half_car import HalfCar
-from suspctl.vehicles.linear_plant import LinearPlant
 
 
 class AdaptiveParameter(Section):
@@ -30,7 +25,7 @@ class AdaptiveParameter(Section):
     I ∈ [500, 700] kg·m²."""
     initial: Positive
     """The value of the initial estimate (θ̂(0) = 1/initial)."""
-    rate: Positive = 0.001
+    rate: Positive
     """r (r1 = r2 = 0.001 in Tables 4.3 and 5.2)."""
 
     @model_validator(mode="after")
@@ -52,11 +47,11 @@ class BodyLoopSpec(ControllerSpec):
 
     mass: AdaptiveParameter
     inertia: AdaptiveParameter
-    k1: Positive = 10.0
+    k1: Positive
     """Heave position gain."""
     k2: Positive
     """Heave velocity gain."""
-    k3: Positive = 10.0
+    k3: Positive
     """Pitch position gain."""
     k4: Positive
     """Pitch velocity gain."""
@@ -64,6 +59,9 @@ class BodyLoopSpec(ControllerSpec):
     """Spring and damper coefficients (kf1, kr1, knf1, knr1, be, bc) the compensation of Fz,
     Fφ assumes instead of the vehicle's own: a model error. Empty: the law knows them
     exactly, as Sects. 4.2 and 5.1 assume (the law runs with each variant's vehicle)."""
+
+    law_kind: ClassVar[str]
+    """The :class:`~suspctl.controllers.law.RuntimeLaw` that runs the design."""
 
     @field_validator("model_params")
     @classmethod
@@ -74,8 +72,8 @@ class BodyLoopSpec(ControllerSpec):
                              f"{', '.join(sorted(MODEL_PARAMS))}")
         return v
 
-    def synthesize(self, plant: LinearPlant, limits: Limits, vary=None) -> dict:
-        if not {"zc", "phi"} <= set(plant.state_names):
+    def design(self, plants, limits, *, initial_state=None, **_) -> Design:
+        if not {"zc", "phi"} <= set(plants.nominal.state_names):
             raise ExperimentError("this law is written for the half car (vehicle.model: "
                                   "half_car)", key="type")
         law = {"k_position": [self.k1, self.k3], "k_velocity": [self.k2, self.k4],
@@ -84,22 +82,9 @@ class BodyLoopSpec(ControllerSpec):
                "lower": [1 / self.mass.range[1], 1 / self.inertia.range[1]],
                "upper": [1 / self.mass.range[0], 1 / self.inertia.range[0]],
                "model_params": dict(self.model_params),
-               **self.law_parameters(plant)}
-        return {"status": "configured", "gamma": None, "gain": None, "matrices": None,
-                "law": law}
+               **self.law_parameters(initial_state or {})}
+        return Design(self.type, Status.CONFIGURED, law=Law(self.law_kind, law))
 
-    def law_parameters(self, plant: LinearPlant) -> dict:
-        """The design's own entries of the artifact's ``law`` (each design defines them)."""
+    def law_parameters(self, initial_state: dict[str, float]) -> dict:
+        """The design's own entries of its law (each design defines them)."""
         raise NotImplementedError
-
-    def common(self, law: dict, vehicle) -> dict:
-        """The shared keyword arguments of the run-time laws."""
-        if not isinstance(vehicle, HalfCar):
-            raise ExperimentError("this law is written for the half car", key="type")
-        return {"body": BodyAxes(dataclasses.replace(vehicle, **law["model_params"])),
-                "k_position": np.asarray(law["k_position"], dtype=float),
-                "k_velocity": np.asarray(law["k_velocity"], dtype=float),
-                "rate": np.asarray(law["rate"], dtype=float),
-                "initial_estimate": np.asarray(law["initial_estimate"], dtype=float),
-                "projection": Projection(np.asarray(law["lower"], dtype=float),
-                                         np.asarray(law["upper"], dtype=float))}

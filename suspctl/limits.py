@@ -3,7 +3,7 @@ that report their ratios."""
 
 from __future__ import annotations
 
-from suspctl.config.base import Positive, Section
+from suspctl.section import Positive, Section
 
 
 class Limits(Section):

@@ -1,4 +1,4 @@
-"""The report stage: figures, metrics.json, index.html and report.pdf as one artifact
+"""The report stage: figures, metrics.json, index.html and report.pdf, as one artifact
 (relative path → bytes), cached like every other stage and written out by
 :mod:`suspctl.reporting.write`."""
 
@@ -9,6 +9,10 @@ from dataclasses import asdict, replace
 
 import numpy as np
 
+from suspctl.actuators.capabilities import DrawnStates
+from suspctl.artifacts.evaluation import Evaluation
+from suspctl.artifacts.report import ReportFiles
+from suspctl.artifacts.run import Run
 from suspctl.reporting import figures
 from suspctl.reporting.content import experiment_document
 from suspctl.reporting.html import render_html
@@ -29,16 +33,26 @@ def metrics_json(metrics: dict) -> str:
     return json.dumps(metrics, indent=2, sort_keys=True, default=plain) + "\n"
 
 
-def _with_commanded(runs: dict, meta: dict) -> tuple[dict, dict]:
+def run_keys(experiment) -> list[tuple[str, str | None, str]]:
+    """(input, variant, run key) of every run of a controller: each input on the nominal
+    vehicle (key: the input's name) and on each variant (key: input@variant)."""
+    out = []
+    for r in experiment.inputs:
+        out.append((r, None, r))
+        out += [(r, v, f"{r}@{v}") for v in experiment.variants]
+    return out
+
+
+def _with_commanded(runs: dict[str, Run], meta: dict) -> tuple[dict, dict]:
     """Each run's signals, plus the commanded forces u* where an actuator stands between
     command and plant (drawn beside the applied ones: saturation, the circuit's limit)."""
     forces = [n for n, s in meta.items() if s.kind is Kind.FORCE]
     out, extra = {}, {}
     for c, run in runs.items():
-        out[c] = dict(run["signals"])
-        if "commanded" in run and not np.array_equal(run["commanded"], run["applied"]):
+        out[c] = dict(run.signals)
+        if run.commanded is not None and not np.array_equal(run.commanded, run.applied):
             for i, name in enumerate(forces):
-                out[c][name + "*"] = run["commanded"][i]
+                out[c][name + "*"] = run.commanded[i]
                 s = meta[name]
                 extra[name + "*"] = replace(s, name=name + "*", label=s.label + "* (commanded)")
     for c in out:  # a run without an actuator commands what it applies
@@ -47,63 +61,70 @@ def _with_commanded(runs: dict, meta: dict) -> tuple[dict, dict]:
     return out, {**meta, **extra}
 
 
-def build_report(p, evaluation: dict, runs: dict) -> dict:
-    e = p.experiment
+def report(experiment, evaluation: Evaluation,
+           runs: dict[str, dict[str, Run | None]]) -> ReportFiles:
+    e = experiment
     exp = e.model_dump(mode="json")
     labels = {c: spec.label for c, spec in e.controllers.items()}
     labels.update({f"{c}@{v}": f"{spec.label} ({v})" for c, spec in e.controllers.items()
                    for v in e.variants})
+    vehicle = e.vehicle.build()
+    measured = evaluation.metrics()
+    for c, tree in measured["controllers"].items():
+        tree["label"] = labels[c]
     metrics = {
         "experiment": e.name, "title": e.title, "book_section": e.book_section,
         "provenance": provenance(exp),
-        "model_parameters": {k: v for k, v in asdict(p.vehicle).items()
+        "model_parameters": {k: v for k, v in asdict(vehicle).items()
                              if isinstance(v, (int, float))},
-        **{k: v for k, v in evaluation.items() if k != "curves"},
+        **measured,
     }
-    plots = [resolve_plot(metrics, spec, e.published, p.file, f"report.plots.{i}")
+    plots = [resolve_plot(metrics, spec, e.published, f"report.plots.{i}")
              for i, spec in enumerate(e.report.plots)]
     files: dict[str, bytes] = {}
     listed: list[tuple[str, str]] = []
-    plant = p.plant()
+    plant = vehicle.linear_plant(e.limits)
     meta = {o.signal.name: o.signal for o in plant.outputs}
     perf = plant.performance
     drawn_ones = e.report.figure_controllers or list(e.controllers)
-    shown = [c for c in drawn_ones if c in runs]
-    for road, variant, key in p.runs_of():
+    done = {c: {k: r for k, r in by_key.items() if r is not None} for c, by_key in runs.items()}
+    shown = [c for c in drawn_ones if done.get(c)]
+    for road, variant, key in run_keys(e):
         if not shown:
             break
         path = f"figures/response_{key.replace('@', '_at_')}.png"
         on = "" if variant is None else f" on variant '{variant}'"
-        drawn, drawn_meta = _with_commanded({c: runs[c][key] for c in shown}, meta)
-        files[path] = figures.time_responses(runs[shown[0]][key]["t"], drawn, labels,
+        drawn, drawn_meta = _with_commanded({c: done[c][key] for c in shown}, meta)
+        files[path] = figures.time_responses(done[shown[0]][key].t, drawn, labels,
                                              drawn_meta, f"Responses to input '{road}'{on}")
         listed.append((path, f"Responses to input '{road}' ({e.inputs[road].type}){on}: body "
                              "accelerations and displacements, strokes, tire loads and forces; "
                              "limited signals as ratios to their limits (dashed ±1)."))
-    for road, variant, key in p.runs_of():
-        drawn_states = {c: {n: x for a in e.controllers[c].actuator if hasattr(a, "state_signals")
-                            for n, x in a.state_signals(runs[c][key]).items()} for c in shown}
+    for road, variant, key in run_keys(e):
+        drawers = {c: [a for a in e.controllers[c].actuator if isinstance(a, DrawnStates)]
+                   for c in shown}
+        drawn_states = {c: {n: x for a in drawers[c]
+                            for n, x in a.state_signals(done[c][key]).items()} for c in shown}
         drawn_states = {c: d for c, d in drawn_states.items() if d}
         if drawn_states:
             path = f"figures/actuator_states_{key.replace('@', '_at_')}.png"
-            files[path] = figures.states(runs[shown[0]][key]["t"], drawn_states, labels,
+            files[path] = figures.states(done[shown[0]][key].t, drawn_states, labels,
                                          f"Actuator states on input '{key}'")
-            listed.append((path, f"Actuator states on input '{key}' (the capacitor voltage "
-                                 "of the regeneration circuit)."))
-    curves = evaluation["curves"]
-    curves = {**curves, "sigma_max": {k: v for k, v in curves["sigma_max"].items()
-                                      if k.split("@")[0] in drawn_ones},
-              "psd": {k: v for k, v in curves["psd"].items() if k in drawn_ones}}
-    if curves["sigma_max"]:
+            captions = sorted({a.states_caption for c in drawn_states for a in drawers[c]})
+            listed.append((path, f"Actuator states on input '{key}': {'; '.join(captions)}."))
+    curves = evaluation.curves
+    sigma = {k: v for k, v in curves.sigma_max.items() if k.split("@")[0] in drawn_ones}
+    psd = {k: v for k, v in curves.psd.items() if k in drawn_ones}
+    if sigma:
         path = "figures/frequency_response.png"
-        files[path] = figures.frequency_responses(curves["f_hz"], curves["sigma_max"], labels,
+        files[path] = figures.frequency_responses(curves.f_hz, sigma, labels,
                                                   e.evaluation.band_hz, meta[perf].label)
         listed.append((path, f"Maximum singular value of the road disturbance w → "
-                             f"{meta[perf].label} (w = {p.vehicle.disturbance_label}) of the "
+                             f"{meta[perf].label} (w = {vehicle.disturbance_label}) of the "
                              f"linear(ised) closed loop; the {e.evaluation.band_hz[0]:g}–"
                              f"{e.evaluation.band_hz[1]:g} Hz band shaded."))
     for road in e.inputs:
-        by_controller = {c: d[road] for c, d in curves["psd"].items() if road in d}
+        by_controller = {c: d[road] for c, d in psd.items() if road in d}
         if by_controller:
             path = f"figures/psd_{road}.png"
             files[path] = figures.psds(by_controller, labels, road, meta[perf].label,
@@ -114,8 +135,8 @@ def build_report(p, evaluation: dict, runs: dict) -> dict:
         path = f"figures/plot_{plot.spec.name}.png"
         files[path] = figures.metric_plot(plot)
         listed.append((path, plot.caption))
-    doc = experiment_document(exp, metrics, {"all": listed})
+    doc = experiment_document(e, evaluation, metrics, listed)
     files["metrics.json"] = metrics_json(metrics).encode()
     files["index.html"] = render_html(doc, back="../index.html").encode()
     files["report.pdf"] = render_pdf(doc, files)
-    return {"files": {k: np.frombuffer(v, dtype=np.uint8) for k, v in files.items()}}
+    return ReportFiles.of(files)

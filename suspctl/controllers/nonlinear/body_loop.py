@@ -1,0 +1,29 @@
+"""What the body-loop laws of Sects. 4.2 and 5.1 are built from, besides their own terms:
+the half car as the loops see it (with the spring and damper coefficients the law assumes,
+which a model-mismatch run sets apart from the vehicle's), the loop gains k1…k4, the
+adaptation rates and initial estimates of θ1 = 1/M, θ2 = 1/I and their projection sets."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from suspctl.controllers.nonlinear.body_axes import BodyAxes
+from suspctl.controllers.nonlinear.projection import Projection
+from suspctl.errors import ExperimentError
+from suspctl.vehicles.half_car import HalfCar
+
+
+def common(parameters: dict, vehicle) -> dict:
+    """The shared keyword arguments of the laws, from a design's parameters."""
+    if not isinstance(vehicle, HalfCar):
+        raise ExperimentError("this law is written for the half car", key="type")
+    p = parameters
+    return {"body": BodyAxes(dataclasses.replace(vehicle, **p["model_params"])),
+            "k_position": np.asarray(p["k_position"], dtype=float),
+            "k_velocity": np.asarray(p["k_velocity"], dtype=float),
+            "rate": np.asarray(p["rate"], dtype=float),
+            "initial_estimate": np.asarray(p["initial_estimate"], dtype=float),
+            "projection": Projection(np.asarray(p["lower"], dtype=float),
+                                     np.asarray(p["upper"], dtype=float))}

@@ -1,0 +1,95 @@
+"""The stages as plain functions of an experiment (a path or a loaded Experiment), each
+taking what is upstream of it from the cache or computing it."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from suspctl.artifacts.design import Design
+from suspctl.artifacts.evaluation import Evaluation
+from suspctl.artifacts.run import Run
+from suspctl.cache import Cache
+from suspctl.config.loader import load_experiment
+from suspctl.config.schema import Experiment
+from suspctl.pipeline.experiment_tasks import ExperimentTasks
+from suspctl.pipeline.runner import Notify, Runner
+
+DEFAULT_CACHE = ".suspctl/cache"
+
+
+def default_cache_dir() -> Path:
+    return Path(os.environ.get("SUSPCTL_CACHE") or DEFAULT_CACHE)
+
+
+def _session(experiment, cache_dir, force, overrides, notify, progress):
+    file = None
+    if not isinstance(experiment, Experiment):
+        file = str(experiment)
+        experiment = load_experiment(experiment, overrides)
+    runner = Runner(Cache(cache_dir or default_cache_dir()), force=force, notify=notify,
+                    progress=progress)
+    return ExperimentTasks(experiment, file), runner
+
+
+def _with_runs(tasks: ExperimentTasks, runner: Runner, target):
+    """The target's artifact; its runs computed first, under a progress bar, when it is
+    not at hand already."""
+    if not runner.has(target):
+        runner.get_all({(c, k): t for c, by_key in tasks.all_runs().items()
+                        for k, t in by_key.items()}, "simulate")
+    return runner.get(target)
+
+
+def synthesize(experiment: Experiment | str | Path, *, cache_dir: str | Path | None = None,
+               force: bool = False, overrides: list[str] | None = None,
+               notify: Notify | None = None, progress=None) -> dict[str, Design]:
+    """Every controller's design, by name."""
+    tasks, runner = _session(experiment, cache_dir, force, overrides, notify, progress)
+    designs = runner.get_all({c: tasks.design(c) for c in tasks.experiment.controllers},
+                             "synthesize")
+    runner.commit()
+    return designs
+
+
+def simulate(experiment: Experiment | str | Path, *, cache_dir: str | Path | None = None,
+             force: bool = False, overrides: list[str] | None = None,
+             notify: Notify | None = None, progress=None) -> dict[str, dict[str, Run]]:
+    """Runs by controller (those with a law to run), then run key (input or input@variant)."""
+    tasks, runner = _session(experiment, cache_dir, force, overrides, notify, progress)
+    runs = runner.get_all({(c, k): t for c, by_key in tasks.all_runs().items()
+                           for k, t in by_key.items()}, "simulate")
+    runner.commit()
+    out: dict[str, dict[str, Run]] = {}
+    for (c, k), run in runs.items():
+        if run is not None:
+            out.setdefault(c, {})[k] = run
+    return out
+
+
+def evaluate(experiment: Experiment | str | Path, *, cache_dir: str | Path | None = None,
+             force: bool = False, overrides: list[str] | None = None,
+             notify: Notify | None = None, progress=None) -> Evaluation:
+    tasks, runner = _session(experiment, cache_dir, force, overrides, notify, progress)
+    evaluation = _with_runs(tasks, runner, tasks.evaluation())
+    runner.commit()
+    return evaluation
+
+
+def report(experiment: Experiment | str | Path, *, out: str | Path | None = None,
+           cache_dir: str | Path | None = None, force: bool = False,
+           overrides: list[str] | None = None, notify: Notify | None = None,
+           progress=None) -> Path:
+    """All four stages; the report is written to ``out`` (default reports/<name>/).
+    Returns the report folder."""
+    from suspctl.reporting.write import write_report
+
+    tasks, runner = _session(experiment, cache_dir, force, overrides, notify, progress)
+    files = _with_runs(tasks, runner, tasks.report())
+    runner.commit()
+    target = Path(out) if out else Path("reports") / tasks.experiment.name
+    write_report(files, target)
+    return target
+
+
+run = report

@@ -1,0 +1,99 @@
+"""The tasks of one experiment: a design per controller, a run per controller × input ×
+vehicle variant, the evaluation and the report, each receiving exactly the sections of
+the experiment its stage reads (so relabelling a controller recomputes only the report,
+changing an input only that input's runs and what follows)."""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+from suspctl.artifacts.design import Design
+from suspctl.artifacts.evaluation import Evaluation
+from suspctl.artifacts.report import ReportFiles
+from suspctl.artifacts.run import Run
+from suspctl.config.loader import load_experiment
+from suspctl.errors import ExperimentError
+from suspctl.pipeline.tasks import Task
+from suspctl.stages.evaluate import EvaluationInputs, evaluate
+from suspctl.stages.report import report, run_keys
+from suspctl.stages.simulate import simulate
+from suspctl.stages.synthesize import synthesize
+
+
+class ExperimentTasks:
+    def __init__(self, experiment, file: str | None = None, loading: tuple[Path, ...] = ()):
+        """``loading``: the experiment files whose designs led here (from_experiment), to
+        refuse a chain that comes back to one of them."""
+        self.experiment, self.file = experiment, file
+        self._loading = loading + ((Path(file).resolve(),) if file else ())
+        self.design = cache(self._design)
+        self.run = cache(self._run)
+
+    def _vehicle(self, variant: str | None):
+        e = self.experiment
+        return e.vehicle if variant is None else e.vehicle.with_params(e.variants[variant])
+
+    def _design(self, name: str) -> Task:
+        e = self.experiment
+        spec = e.controllers[name]
+        inputs = {"vehicle": e.vehicle, "limits": e.limits, "controller": spec.design_part()}
+        if spec.reads_initial_state:
+            inputs["initial_state"] = dict(e.simulation.initial_state)
+        return Task("synthesize", name, synthesize, Design, inputs=inputs,
+                    upstream={"upstream": tuple(self._upstream(name))}, file=self.file,
+                    paths={"limits": "limits", "vehicle": "vehicle"},
+                    prefix=f"controllers.{name}", default_key=f"controllers.{name}")
+
+    def _upstream(self, name: str) -> list[Task]:
+        """The design tasks, in their own experiments, this controller is built from."""
+        out = []
+        for path, controller in self.experiment.controllers[name].upstream():
+            key = f"controllers.{name}.experiment"
+            full = ((Path(self.file).parent if self.file else Path.cwd()) / path).resolve()
+            if full in self._loading:
+                raise ExperimentError(f"{path} leads back to {full.name}: the designs would "
+                                      "depend on themselves", file=self.file, key=key)
+            other = load_experiment(full)
+            if controller not in other.controllers:
+                raise ExperimentError(f"{path} has no controller {controller!r}",
+                                      file=self.file, key=key)
+            out.append(ExperimentTasks(other, str(full), self._loading).design(controller))
+        return out
+
+    def _run(self, name: str, road: str, variant: str | None) -> Task:
+        e = self.experiment
+        where = road if variant is None else f"{road}@{variant}"
+        return Task("simulate", f"{name} × {where}", simulate, Run,
+                    inputs={"vehicle": self._vehicle(variant), "limits": e.limits,
+                            "actuator": list(e.controllers[name].actuator),
+                            "road": e.inputs[road], "simulation": e.simulation},
+                    upstream={"design": self.design(name)}, file=self.file,
+                    paths={"road": f"inputs.{road}", "actuator": f"controllers.{name}.actuator",
+                           "simulation": "simulation"},
+                    default_key=f"simulation of controllers.{name} on {where}")
+
+    def runs(self, name: str) -> dict[str, Task]:
+        """Run key (input, or input@variant) → task."""
+        return {key: self.run(name, road, variant)
+                for road, variant, key in run_keys(self.experiment)}
+
+    def all_runs(self) -> dict[str, dict[str, Task]]:
+        return {name: self.runs(name) for name in self.experiment.controllers}
+
+    def evaluation(self) -> Task:
+        e = self.experiment
+        spec = EvaluationInputs(
+            vehicle=e.vehicle, variants=dict(e.variants), limits=e.limits,
+            actuators={c: list(s.actuator) for c, s in e.controllers.items()},
+            inputs=dict(e.inputs), evaluation=e.evaluation, published=list(e.published),
+            dt=e.simulation.dt)
+        return Task("evaluate", e.name, evaluate, Evaluation, inputs={"spec": spec},
+                    upstream={"designs": {c: self.design(c) for c in e.controllers},
+                              "runs": self.all_runs()}, file=self.file)
+
+    def report(self) -> Task:
+        return Task("report", self.experiment.name, report, ReportFiles,
+                    inputs={"experiment": self.experiment},
+                    upstream={"evaluation": self.evaluation(), "runs": self.all_runs()},
+                    file=self.file)

@@ -1,0 +1,127 @@
+"""The evaluate stage: every controller's design summary and certificate (with what its
+actuators certify of the loop), every run's metrics, the curves the figures draw, derived
+quantities and the published-vs-reproduced rows."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from suspctl.actuators.capabilities import LoopCertificate, LoopMetrics, LoopResponse, RunAccount
+from suspctl.artifacts.certificate import Certificate
+from suspctl.artifacts.design import Design
+from suspctl.artifacts.evaluation import (Comparison, ControllerResult, Curves, Derived,
+                                          Evaluation, PsdCurve, SignalInfo)
+from suspctl.artifacts.run import Run
+from suspctl.controllers.closed_loop import close_loop
+from suspctl.controllers.law import build, shown
+from suspctl.controllers.linear import LinearController
+from suspctl.evaluation.certificate import certify
+from suspctl.evaluation.frequency import band_norm, response, sigma_of
+from suspctl.evaluation.metrics.run import actuator_use, run_metrics
+from suspctl.evaluation.psd import analytic_psd, estimated_psd
+from suspctl.evaluation.published import comparisons, derived_ratios
+from suspctl.roads.iso8608 import Iso8608Spec
+
+
+@dataclass(frozen=True)
+class EvaluationInputs:
+    """The parts of an experiment the evaluate stage reads."""
+
+    vehicle: object
+    variants: dict[str, dict[str, float]]
+    limits: object
+    actuators: dict[str, list]
+    """Each controller's actuator chain."""
+    inputs: dict[str, object]
+    evaluation: object
+    published: list
+    dt: float
+
+
+def evaluate(spec: EvaluationInputs, designs: dict[str, Design],
+             runs: dict[str, dict[str, Run | None]]) -> Evaluation:
+    """``runs``: controller → run key (input, or input@variant) → run (None: no law)."""
+    ev, dt = spec.evaluation, spec.dt
+    vehicles = {None: spec.vehicle.build(),
+                **{v: spec.vehicle.with_params(p).build() for v, p in spec.variants.items()}}
+    plants = {v: m.linear_plant(spec.limits) for v, m in vehicles.items()}
+    plant = plants[None]
+    meta = {o.signal.name: o.signal for o in plant.outputs}
+    perf = plant.performance
+    f = np.geomspace(*ev.frequency_range_hz, ev.n_frequencies)
+    controllers, run_table, freq, psd = {}, {}, {}, {}
+    for name, design in designs.items():
+        chain = spec.actuators[name]
+        updates: dict = {}
+        loop_metrics: dict = {}
+        done = {r: run for r, run in runs.get(name, {}).items() if run is not None}
+        if done:
+            run_table[name] = {r: _run_metrics(run, chain, meta, spec.limits, dt)
+                               for r, run in done.items()}
+            updates["simulated_peak_ratios"] = {
+                s: max(m[s]["peak_ratio"] for m in run_table[name].values())
+                for s in meta if all("peak_ratio" in m.get(s, {})
+                                     for m in run_table[name].values())}
+        laws = ({v: build(design.law, m) for v, m in vehicles.items()} if design.usable
+                else {})
+        certificate = design.certificate or Certificate()
+        if laws and isinstance(laws[None], LinearController):
+            law = laws[None]
+            cl = close_loop(plant, law)
+            loops = {a.type: {v or "nominal": a.loop_certificate(plants[v], laws[v],
+                                                                 design.gamma, design.bound)
+                              for v in plants}
+                     for a in chain if isinstance(a, LoopCertificate)}
+            loop_metrics = {a.type: a.loop_metrics(cl, spec.inputs, plant, law)
+                            for a in chain if isinstance(a, LoopMetrics)}
+            in_loop = [a for a in chain if isinstance(a, LoopResponse)]
+
+            def response_of(v, f_hz):
+                """w → z1 of the loop as it runs: through the delay where there is one."""
+                if in_loop:
+                    return in_loop[0].loop_response(plants[v], laws[v], perf, f_hz)
+                return response(close_loop(plants[v], laws[v]), perf, f_hz)
+
+            if certificate.stable and not in_loop:
+                updates["band_hinf"] = {"band_hz": list(ev.band_hz),
+                                        **band_norm(cl, perf, tuple(ev.band_hz),
+                                                    ev.n_frequencies)}
+            freq[name] = sigma_of(response_of(None, f))
+            if spec.variants:
+                updates["variants"] = {v: certify(close_loop(plants[v], laws[v]), design.gamma,
+                                                  design.bound) for v in spec.variants}
+            for v in spec.variants:
+                freq[f"{name}@{v}"] = sigma_of(response_of(v, f))
+            psd[name] = {}
+            for r, road in spec.inputs.items():
+                if isinstance(road, Iso8608Spec) and r in done:
+                    fe, pe = estimated_psd(done[r].signals[perf], dt, ev.psd_segment)
+                    psd[name][r] = PsdCurve(fe, pe, analytic_psd(response_of(None, fe),
+                                                                 road.velocity_psd()))
+            updates["loops"] = loops
+        controllers[name] = ControllerResult(
+            type=design.type, status=design.status, gamma=design.gamma, gain=design.gain,
+            certificate=dataclasses.replace(certificate, **updates),
+            design={**design.extras, **(design.bound.metrics() if design.bound else {}),
+                    **shown(design.law)},
+            lmi=design.lmi, tables=design.tables, source=design.source,
+            structure=design.structure, loop_metrics=loop_metrics)
+    signals = {n: SignalInfo(s.label, s.unit, s.kind.value, s.limit) for n, s in meta.items()}
+    partial = Evaluation(signals, controllers, run_table, {}, [], Curves(f, freq, psd))
+    derived = {n: Derived(**d) for n, d in derived_ratios(partial.metrics(), ev.derived).items()}
+    partial = dataclasses.replace(partial, derived=derived)
+    rows = [Comparison(**row) for row in comparisons(partial.metrics(), spec.published)]
+    return dataclasses.replace(partial, comparisons=rows)
+
+
+def _run_metrics(run: Run, chain: list, meta: dict, limits, dt: float) -> dict:
+    out = {"engine": run.engine, **run_metrics(run.signals, meta, dt)}
+    if chain and run.commanded is not None:
+        out["actuator"] = actuator_use(run.commanded, run.applied, dt)
+    for a in chain:
+        if isinstance(a, RunAccount):
+            out[a.type] = a.run_metrics(run, meta, limits, dt)
+    return out
