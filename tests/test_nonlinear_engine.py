@@ -245,6 +245,43 @@ def test_hydraulic_force_decays_with_the_valve_closed():
     assert run.xa[0, -1] < 0.5 * run.xa[0, 0]  # β ≈ 0.93 1/s: it did decay
 
 
+class ForceReader:
+    """Commands a closed valve and records, at every stage, the force it is shown."""
+
+    n_states = 0
+    reads_actuator = True
+
+    def __init__(self):
+        self.seen = []
+
+    def initial_state(self):
+        return np.zeros(0)
+
+    def output(self, t, xi, x, measured):
+        self.seen.append((t, measured.copy()))
+        return np.zeros(1)
+
+    def derivative(self, t, xi, x, commanded, applied):
+        return xi
+
+
+def test_a_law_that_reads_the_actuator_sees_the_force_state_through_the_chain():
+    """The measured force is the hydraulic state F, then scaled by a fault after it."""
+    dt = 1e-3
+    eh = ElectroHydraulic.from_fluid(
+        bulk_modulus=700e6, total_volume=1.2e-3, stroke_velocity=lambda x: np.zeros(1),
+        n_states=1, area=0.006, mu=2.32e8, supply_pressure=5e6, ctp=4e-13,
+        initial_force=1000.0)
+    reader = ForceReader()
+    run = simulate(MODEL, reader, bump(dt), dt, actuator=Chain(eh, Faulty(0.0, 0.5)))
+    stages = dict(reader.seen)  # the last read at each stage time
+    assert stages[dt] == pytest.approx(0.5 * run.xa[:, 1])
+    last_t, last = reader.seen[-1]
+    assert last_t == run.t[-1] and last == pytest.approx(0.5 * run.xa[:, -1])
+    with pytest.raises(ValueError, match="does not measure"):
+        simulate(MODEL, ForceReader(), bump(dt), dt, actuator=Saturated(100.0))
+
+
 def test_delay_off_the_step_grid_is_rejected():
     with pytest.raises(ExperimentError, match="whole number"):
         simulate(MODEL, StateFeedback(), bump(1e-3), 1e-3, actuator=Delayed(2.5e-3))

@@ -47,6 +47,18 @@ class _ChainRun:
             commanded = r.applied(t, xa[s], commanded, x)
         return commanded
 
+    def measured(self, t: float, xa: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """The last measurable force of the chain (a hydraulic actuator's), passed on
+        through the stages after it (a fault scaling what it delivers)."""
+        found = [i for i, r in enumerate(self.runs) if hasattr(r, "measured")]
+        if not found:
+            raise ValueError("no actuator of this chain measures its force")
+        i = found[-1]
+        force = self.runs[i].measured(t, xa[self.slices[i]], x)
+        for r, s in zip(self.runs[i + 1:], self.slices[i + 1:]):
+            force = r.applied(t, xa[s], force, x)
+        return force
+
     def derivative(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                    x: np.ndarray) -> np.ndarray:
         parts = [np.zeros(0)]

@@ -61,6 +61,10 @@ class ElectroHydraulic(Memoryless):
                 x: np.ndarray) -> np.ndarray:
         return xa
 
+    def measured(self, t: float, xa: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """The force F, a state: what a load cell reads, whatever the valve is doing."""
+        return xa
+
     def derivative(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                    x: np.ndarray) -> np.ndarray:
         A = self.area

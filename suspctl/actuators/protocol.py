@@ -39,6 +39,14 @@ class ActuatorRun(Protocol):
         """ẋa, shape (n_states,)."""
 
 
+class MeasuredRun(ActuatorRun, Protocol):
+    """An actuator whose delivered force is a state, not a function of the command (the
+    electro-hydraulic force of (7.3)): a law may measure it."""
+
+    def measured(self, t: float, xa: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """The force delivered now (n_inputs,), whatever is commanded."""
+
+
 class Actuator(Protocol):
     def for_run(self, t: np.ndarray, n_inputs: int) -> ActuatorRun:
         """This actuator for one run on the uniform step grid t (s) with n_inputs forces."""

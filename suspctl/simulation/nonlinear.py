@@ -13,6 +13,11 @@ mid-stages read the mean of two samples), the first-order hold of the linear eng
 for a linear plant both engines solve the same ODE. Delays and sample-and-hold live in
 the actuator's run (see :mod:`suspctl.actuators.protocol`). Fixed steps because switching
 terms stall variable-step integrators (Sect. 4.1).
+
+A law that measures the actuator's force (the electro-hydraulic laws of Ch. 7 need F, the
+actuator's state) declares ``reads_actuator = True``; its ``output(t, ξ, x, measured)``
+then also receives the force the actuator chain delivers irrespective of the command
+(``measured`` of :class:`~suspctl.actuators.protocol.ActuatorRun`).
 """
 
 from __future__ import annotations
@@ -67,11 +72,21 @@ def simulate(model: VehicleModel, controller: Controller, road: RoadProfile, dt:
     if x0.shape != (n,):
         raise ValueError(f"x0 has shape {x0.shape}, the model has {n} states")
     z = np.concatenate([x0, controller.initial_state(), run.initial_state()])
+    if getattr(controller, "reads_actuator", False):
+        if not hasattr(run, "measured"):
+            raise ValueError("this law reads the actuator's force, which this actuator "
+                             "chain does not measure")
+
+        def output(tau, xi, x, xa):
+            return controller.output(tau, xi, x, run.measured(tau, xa, x))
+    else:
+        def output(tau, xi, x, xa):
+            return controller.output(tau, xi, x)
 
     def command(k: int, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The step's first stage: command, latch in the actuator, apply."""
         x, xa = z[x_], z[xa_]
-        commanded = controller.output(t[k], z[xi_], x)
+        commanded = output(t[k], z[xi_], x, xa)
         run.begin_step(k, xa, commanded, x)
         return commanded, run.applied(t[k], xa, commanded, x)
 
@@ -86,7 +101,7 @@ def simulate(model: VehicleModel, controller: Controller, road: RoadProfile, dt:
     def stage(tau: float, z: np.ndarray, r: np.ndarray, r_dot: np.ndarray,
               out: np.ndarray) -> np.ndarray:
         x, xa = z[x_], z[xa_]
-        commanded = controller.output(tau, z[xi_], x)
+        commanded = output(tau, z[xi_], x, xa)
         return derivative(tau, z, commanded, run.applied(tau, xa, commanded, x), r, r_dot,
                           out)
 
