@@ -171,6 +171,49 @@ def test_derived_ratio_of_two_metrics(write_experiment, small_data):
     assert e.value.key == "evaluation.derived.0.denominator"
 
 
+def test_claims_are_checked_and_reported(write_experiment, small_data):
+    small_data["claims"] = [
+        {"statement": "the active suspension lowers the body acceleration on the road",
+         "source": "made up for the test",
+         "checks": [{"left": "runs.active.road.body_acc.rms", "op": "<",
+                     "right": "runs.passive.road.body_acc.rms"}]},
+        {"statement": "it halves it", "checks": [
+            {"left": "runs.active.road.body_acc.rms", "op": "<=",
+             "right": "runs.passive.road.body_acc.rms", "scale": 0.5},
+            {"left": "runs.active.road.stroke.peak_ratio", "op": "<", "right": 1.0}]},
+    ]
+    evaluation = suspctl.evaluate(write_experiment(small_data))
+    first, second = evaluation.claims
+    active = evaluation.runs["active"]["road"]["body_acc"]["rms"]
+    passive = evaluation.runs["passive"]["road"]["body_acc"]["rms"]
+    assert first.holds == (active < passive)
+    assert second.checks[0].left_value == active and second.checks[0].right_value == passive
+    assert second.holds == (active <= 0.5 * passive and second.checks[1].holds)
+    folder = suspctl.report(write_experiment(small_data), out="claims")
+    assert "Claims of the text, checked" in (folder / "index.html").read_text()
+    small_data["claims"][1]["checks"][1]["left"] = "runs.active.road.nothing"
+    with pytest.raises(ExperimentError) as e:
+        suspctl.evaluate(write_experiment(small_data))
+    assert e.value.key == "claims.1.checks.1.left"
+
+
+def test_window_metrics_are_those_of_the_record_cut_to_the_window(write_experiment,
+                                                                  small_data):
+    small_data["evaluation"]["windows"] = {"late": [2.0, 4.0]}
+    runs = suspctl.simulate(write_experiment(small_data))
+    evaluation = suspctl.evaluate(write_experiment(small_data))
+    run = runs["active"]["road"]
+    late = (run.t >= 2.0) & (run.t <= 4.0)
+    rms = np.sqrt(np.mean(run.signals["body_acc"][late] ** 2))
+    window = evaluation.runs["active"]["road"]["windows"]["late"]
+    assert window["body_acc"]["rms"] == pytest.approx(rms, rel=1e-12)
+    assert window["body_acc"]["rms"] != evaluation.runs["active"]["road"]["body_acc"]["rms"]
+    small_data["evaluation"]["windows"] = {"never": [9.0, 10.0]}
+    assert "windows" not in evaluation.runs["active"]["bump"]  # 1 s long: not reached
+    with pytest.raises(ExperimentError, match="no run reaches into the window"):
+        suspctl.evaluate(write_experiment(small_data))
+
+
 def _snapshot(root: Path) -> dict[str, bytes]:
     return {str(p): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
 

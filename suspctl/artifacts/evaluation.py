@@ -85,6 +85,29 @@ class Comparison(Record):
 
 
 @dataclass(frozen=True)
+class ClaimCheckResult(Record):
+    left: str
+    left_value: float
+    op: str
+    right: str | None
+    """The path compared with, or None for a number."""
+    right_value: float
+    scale: float
+    holds: bool
+
+
+@dataclass(frozen=True)
+class ClaimResult(Record):
+    """A statement of the text and whether the runs bear it out."""
+
+    statement: str
+    source: str
+    checks: list[ClaimCheckResult]
+    holds: bool
+    note: str
+
+
+@dataclass(frozen=True)
 class PsdCurve(Record):
     f_hz: np.ndarray
     estimated: np.ndarray
@@ -111,6 +134,7 @@ class Evaluation(Record):
     derived: dict[str, Derived]
     comparisons: list[Comparison]
     curves: Curves
+    claims: list[ClaimResult] = field(default_factory=list)
 
     def metrics(self) -> dict:
         """The tree the ``published:`` and ``report.plots`` paths read (labels aside)."""
@@ -118,4 +142,5 @@ class Evaluation(Record):
                 "controllers": {c: r.metrics() for c, r in self.controllers.items()},
                 "runs": self.runs,
                 "derived": {n: d.to_tree() for n, d in self.derived.items()},
-                "comparisons": [c.to_tree() for c in self.comparisons]}
+                "comparisons": [c.to_tree() for c in self.comparisons],
+                **({"claims": [c.to_tree() for c in self.claims]} if self.claims else {})}

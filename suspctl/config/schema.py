@@ -8,7 +8,7 @@ from pydantic import Field, ValidationError, field_validator, model_validator
 
 from suspctl.limits import Limits
 from suspctl.registry import CONTROLLERS, INPUTS, VEHICLES
-from suspctl.section import Name, Positive, Section
+from suspctl.section import Name, NonNegative, Positive, Section
 from suspctl.vehicles.spec import parameters
 
 
@@ -44,6 +44,17 @@ class EvaluationSpec(Section):
     """Welch segment length (s) for PSDs estimated from simulations."""
     derived: list[DerivedRatio] = []
     """Ratios of metrics, stored under ``derived.<name>`` (published rows may refer to them)."""
+    windows: dict[Name, list[NonNegative]] = {}
+    """Time windows [t0, t1] (s) over which every run's signal metrics are computed again,
+    under ``runs.<c>.<run>.windows.<name>`` (the post-fault window of Sect. 6.3)."""
+
+    @field_validator("windows")
+    @classmethod
+    def _windows(cls, v: dict[str, list[float]]) -> dict[str, list[float]]:
+        for name, w in v.items():
+            if len(w) != 2 or w[0] >= w[1]:
+                raise ValueError(f"{name} must be [t0, t1] with t0 < t1")
+        return v
 
     @field_validator("band_hz", "frequency_range_hz")
     @classmethod
@@ -159,6 +170,30 @@ class PublishedValue(Section):
     note: str = ""
 
 
+class ClaimCheck(Section):
+    """One comparison a claim rests on: the metric at ``left`` against ``scale`` times the
+    metric (a path) or number at ``right``."""
+
+    left: str = Field(min_length=1)
+    """Dotted path into metrics.json, as in ``published:``."""
+    op: Literal["<", "<=", ">", ">="]
+    right: str | float
+    """A path, or a number (a limit: 1 for a ratio)."""
+    scale: Positive = 1.0
+    """``right`` is multiplied by it ("almost as good": left ≤ 1.1 × right)."""
+
+
+class Claim(Section):
+    """A statement of the book's text, checked on the runs: it holds when every check does."""
+
+    statement: str = Field(min_length=1)
+    source: str = ""
+    """Where the text makes it."""
+    checks: list[ClaimCheck] = Field(min_length=1)
+    note: str = ""
+    """What a reader should know: why it does or does not hold here."""
+
+
 class Experiment(Section):
     name: Name
     title: str = Field(min_length=1)
@@ -176,6 +211,8 @@ class Experiment(Section):
     λ of Sect. 2.2, the polytope vertices of Sect. 6.2): every controller runs every input
     on each, under the run key input@variant."""
     published: list[PublishedValue] = []
+    claims: list[Claim] = []
+    """Statements of the text, checked on this experiment's metrics (see :class:`Claim`)."""
 
     @model_validator(mode="after")
     def _variants_are_parameters(self) -> "Experiment":

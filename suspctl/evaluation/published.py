@@ -9,7 +9,8 @@ from suspctl import tree
 from suspctl.errors import ExperimentError
 
 
-def _number(metrics: dict, path: str, key: str) -> float:
+def number(metrics: dict, path: str, key: str) -> float:
+    """The number at ``path``; an ExperimentError naming ``key`` when there is none."""
     try:
         value = tree.get(metrics, path)
     except KeyError as missing:
@@ -24,8 +25,8 @@ def derived_ratios(metrics: dict, ratios) -> dict[str, dict]:
     """evaluation.derived: each ratio with its parts, so a report shows how it was formed."""
     out = {}
     for i, r in enumerate(ratios):
-        num = _number(metrics, r.numerator, f"evaluation.derived.{i}.numerator")
-        den = _number(metrics, r.denominator, f"evaluation.derived.{i}.denominator")
+        num = number(metrics, r.numerator, f"evaluation.derived.{i}.numerator")
+        den = number(metrics, r.denominator, f"evaluation.derived.{i}.denominator")
         out[r.name] = {"value": num / den if den else float("inf"), "numerator": num,
                        "denominator": den, "of": f"{r.numerator} / {r.denominator}",
                        "note": r.note}
@@ -36,7 +37,7 @@ def comparisons(metrics: dict, published) -> list[dict]:
     """``published``: the experiment's entries (quantity, value, rtol, source, note)."""
     rows = []
     for i, p in enumerate(published):
-        value = _number(metrics, p.quantity, f"published.{i}.quantity")
+        value = number(metrics, p.quantity, f"published.{i}.quantity")
         rel = abs(value - p.value) / abs(p.value) if p.value else abs(value)
         rows.append({
             "quantity": p.quantity, "published": p.value, "reproduced": float(value),

@@ -87,7 +87,7 @@ class ExperimentTasks:
             vehicle=e.vehicle, variants=dict(e.variants), limits=e.limits,
             actuators={c: list(s.actuator) for c, s in e.controllers.items()},
             inputs=dict(e.inputs), evaluation=e.evaluation, published=list(e.published),
-            dt=e.simulation.dt)
+            dt=e.simulation.dt, claims=list(e.claims))
         return Task("evaluate", e.name, evaluate, Evaluation, inputs={"spec": spec},
                     upstream={"designs": {c: self.design(c) for c in e.controllers},
                               "runs": self.all_runs()}, file=self.file)

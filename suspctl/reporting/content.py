@@ -49,11 +49,20 @@ def _details(experiment, evaluation, labels: dict[str, str]) -> list[Table]:
     for name, by_key in evaluation.runs.items():
         for key, run in by_key.items():
             extra = {k: v for k, v in run.items() if k not in evaluation.signals
-                     and isinstance(v, dict)}
+                     and k != "windows" and isinstance(v, dict)}
             if extra:
                 tables.append(Table(["quantity", "value"], _rows(extra),
                                     f"{labels[name]}, input '{key}'"))
     return tables
+
+
+def _check_text(check) -> str:
+    """"runs.a.x.rms = 0.12 ≤ 1.1 × 0.11 (runs.b.x.rms)": a check with its numbers."""
+    right = fmt(check.right_value) + (f" ({check.right})" if check.right else "")
+    scale = "" if check.scale == 1 else f"{fmt(check.scale)} × "
+    ops = {"<": "<", "<=": "≤", ">": ">", ">=": "≥"}
+    return (f"{check.left} = {fmt(check.left_value)} {ops[check.op]} {scale}{right}"
+            + ("" if check.holds else " (fails)"))
 
 
 def _design_rows(evaluation, labels: dict[str, str]) -> list[list[str]]:
@@ -146,6 +155,15 @@ def experiment_document(experiment, evaluation, metrics: dict,
         doc.add(Table(["controller"] + cols,
                       [[labels[c]] + [fmt(m[label]) for label in cols]
                        for c, m in table.items()], f"Input '{key}'"))
+        for window, (t0, t1) in experiment.evaluation.windows.items():
+            table = {c: common_measures(by_key[key]["windows"][window], signals)
+                     for c, by_key in evaluation.runs.items()
+                     if window in by_key.get(key, {}).get("windows", {})}
+            if table:
+                doc.add(Table(["controller"] + cols,
+                              [[labels[c]] + [fmt(m[label]) for label in cols]
+                               for c, m in table.items()],
+                              f"Input '{key}', window '{window}' ({t0:g}–{t1:g} s)"))
 
     if evaluation.derived:
         doc.add(Heading("Derived quantities"))
@@ -163,6 +181,15 @@ def experiment_document(experiment, evaluation, metrics: dict,
                        for r in evaluation.comparisons]))
     else:
         doc.add(Paragraph("The book publishes no number for this experiment."))
+
+    if evaluation.claims:
+        doc.add(Heading("Claims of the text, checked"))
+        held = sum(c.holds for c in evaluation.claims)
+        doc.add(Paragraph(f"{held} of {len(evaluation.claims)} statements of the text hold in "
+                          "these runs."))
+        doc.add(Table(["statement", "source", "measured", "holds", "note"],
+                      [[c.statement, c.source, "; ".join(_check_text(k) for k in c.checks),
+                        fmt(c.holds), c.note] for c in evaluation.claims]))
 
     doc.add(Heading("Provenance"))
     prov = metrics["provenance"]

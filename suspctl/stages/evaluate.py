@@ -12,13 +12,16 @@ import numpy as np
 from suspctl.actuators.capabilities import LoopCertificate, LoopMetrics, LoopResponse, RunAccount
 from suspctl.artifacts.certificate import Certificate
 from suspctl.artifacts.design import Design
-from suspctl.artifacts.evaluation import (Comparison, ControllerResult, Curves, Derived,
-                                          Evaluation, PsdCurve, SignalInfo)
+from suspctl.artifacts.evaluation import (ClaimCheckResult, ClaimResult, Comparison,
+                                          ControllerResult, Curves, Derived, Evaluation,
+                                          PsdCurve, SignalInfo)
 from suspctl.artifacts.run import Run
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.law import build, shown
 from suspctl.controllers.linear import LinearController
+from suspctl.errors import ExperimentError
 from suspctl.evaluation.certificate import certify
+from suspctl.evaluation.claims import check_claims
 from suspctl.evaluation.frequency import band_norm, response, sigma_of
 from suspctl.evaluation.metrics.run import actuator_use, run_metrics
 from suspctl.evaluation.psd import analytic_psd, estimated_psd
@@ -39,6 +42,7 @@ class EvaluationInputs:
     evaluation: object
     published: list
     dt: float
+    claims: list = dataclasses.field(default_factory=list)
 
 
 def evaluate(spec: EvaluationInputs, designs: dict[str, Design],
@@ -59,7 +63,8 @@ def evaluate(spec: EvaluationInputs, designs: dict[str, Design],
         loop_metrics: dict = {}
         done = {r: run for r, run in runs.get(name, {}).items() if run is not None}
         if done:
-            run_table[name] = {r: _run_metrics(run, chain, meta, spec.limits, dt)
+            run_table[name] = {r: _run_metrics(run, chain, meta, spec.limits, dt,
+                                               ev.windows)
                                for r, run in done.items()}
             updates["simulated_peak_ratios"] = {
                 s: max(m[s]["peak_ratio"] for m in run_table[name].values())
@@ -109,16 +114,30 @@ def evaluate(spec: EvaluationInputs, designs: dict[str, Design],
                     **shown(design.law)},
             lmi=design.lmi, tables=design.tables, source=design.source,
             structure=design.structure, loop_metrics=loop_metrics)
+    for name, (t0, t1) in ev.windows.items():
+        if not any(name in m.get("windows", {}) for runs_ in run_table.values()
+                   for m in runs_.values()):
+            raise ExperimentError(f"no run reaches into the window [{t0:g}, {t1:g}] s with "
+                                  "two samples or more", key=f"evaluation.windows.{name}")
     signals = {n: SignalInfo(s.label, s.unit, s.kind.value, s.limit) for n, s in meta.items()}
     partial = Evaluation(signals, controllers, run_table, {}, [], Curves(f, freq, psd))
     derived = {n: Derived(**d) for n, d in derived_ratios(partial.metrics(), ev.derived).items()}
     partial = dataclasses.replace(partial, derived=derived)
     rows = [Comparison(**row) for row in comparisons(partial.metrics(), spec.published)]
-    return dataclasses.replace(partial, comparisons=rows)
+    partial = dataclasses.replace(partial, comparisons=rows)
+    claims = [ClaimResult(**{**c, "checks": [ClaimCheckResult(**k) for k in c["checks"]]})
+              for c in check_claims(partial.metrics(), spec.claims)]
+    return dataclasses.replace(partial, claims=claims)
 
 
-def _run_metrics(run: Run, chain: list, meta: dict, limits, dt: float) -> dict:
+def _run_metrics(run: Run, chain: list, meta: dict, limits, dt: float,
+                 windows: dict[str, list[float]]) -> dict:
     out = {"engine": run.engine, **run_metrics(run.signals, meta, dt)}
+    for name, (t0, t1) in windows.items():  # those the run reaches into
+        inside = (run.t >= t0 - 1e-9 * dt) & (run.t <= t1 + 1e-9 * dt)
+        if inside.sum() >= 2:
+            out.setdefault("windows", {})[name] = run_metrics(
+                {n: x[inside] for n, x in run.signals.items()}, meta, dt)
     if chain and run.commanded is not None:
         out["actuator"] = actuator_use(run.commanded, run.applied, dt)
     for a in chain:
