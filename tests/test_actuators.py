@@ -57,6 +57,15 @@ def test_fault_formula_6_74():
         np.testing.assert_array_equal(run.applied(GRID[k], NONE, u, X), [0.0, -300.0])
 
 
+def test_a_biased_actuator_adds_its_bias_and_a_stuck_one_ignores_it():
+    """u = η(1 − σ)u* + σū + (1 − σ)b: 0.8·800 + 50 = 690 N; the stuck one delivers ū."""
+    run = Faulty(0.0, effectiveness=0.8, stuck=(False, True), stuck_value=(0.0, 30.0),
+                 bias=50.0).for_run(GRID, 2)
+    u = np.array([800.0, -500.0])
+    run.begin_step(0, NONE, u, X)
+    np.testing.assert_allclose(run.applied(0.0, NONE, u, X), [690.0, 30.0], rtol=1e-15)
+
+
 def test_stuck_actuator_delivers_its_stuck_value():
     run = Faulty(0.0, stuck=True, stuck_value=(120.0, -40.0)).for_run(GRID, 2)
     run.begin_step(0, NONE, np.array([5.0, 6.0]), X)

@@ -1,8 +1,11 @@
-"""Actuator faults (6.74): ui = ηi(1 − σi)ui* + σi·ūi from the fault time on (Sect. 6.3).
+"""Actuator faults (6.74): ui = ηi(1 − σi)ui* + σi·ūi + (1 − σi)·bi from the fault time
+on (Sect. 6.3).
 
-ηi ∈ (0, 1] is the remaining effectiveness (partial loss: ηi < 1, σi = 0) and σi = 1 a
-stuck actuator delivering ūi whatever is commanded (dead: ūi = 0). Before the fault the
-actuator is healthy (η = 1, σ = 0). The fault switches on at the first step starting at or
+ηi ∈ (0, 1] is the remaining effectiveness (partial loss: ηi < 1, σi = 0), σi = 1 a stuck
+actuator delivering ūi whatever is commanded (dead: ūi = 0), and bi a bias a working
+actuator adds to what it delivers (an offset drift; the book's (6.74) has none, its βi of
+(6.75) being the stuck force). Before the fault the actuator is healthy (η = 1, σ = 0,
+b = 0). The fault switches on at the first step starting at or
 after its time, so it never switches inside a Runge–Kutta step.
 """
 
@@ -30,12 +33,16 @@ class Faulty:
     """σi."""
     stuck_value: float | tuple[float, ...] = 0.0
     """ūi (N)."""
+    bias: float | tuple[float, ...] = 0.0
+    """bi (N), added by a working actuator."""
 
     def for_run(self, t: np.ndarray, n_inputs: int) -> "_Fault":
         first = int(np.searchsorted(t, self.time - 1e-9 * (t[1] - t[0])))
         sigma = np.broadcast_to(np.asarray(self.stuck, dtype=float), (n_inputs,))
         gain = np.asarray(self.effectiveness, dtype=float) * (1.0 - sigma)
-        return _Fault(first, gain, sigma * np.asarray(self.stuck_value, dtype=float))
+        offset = (sigma * np.asarray(self.stuck_value, dtype=float)
+                  + (1.0 - sigma) * np.asarray(self.bias, dtype=float))
+        return _Fault(first, gain, offset)
 
 
 class _Fault(Stateless):
@@ -64,9 +71,13 @@ class FaultySpec(ActuatorSpec):
     stuck: bool | list[bool] = False
     """σi of (6.74): the actuator delivers stuck_value whatever is commanded."""
     stuck_value: float | list[float] = 0.0
+    """ūi (N), the force a stuck actuator delivers."""
+    bias: float | list[float] = 0.0
+    """bi (N), an offset a working actuator adds."""
 
     def build(self, limits: Limits, model=None) -> Faulty:
         def t(v):
             return tuple(v) if isinstance(v, list) else v
 
-        return Faulty(self.time, t(self.effectiveness), t(self.stuck), t(self.stuck_value))
+        return Faulty(self.time, t(self.effectiveness), t(self.stuck), t(self.stuck_value),
+                      t(self.bias))

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -29,3 +29,10 @@ class Run(Record):
     """The controller's commands (rk4 only)."""
     controller_state: np.ndarray | None = None
     actuator_state: np.ndarray | None = None
+    traces: dict[str, np.ndarray] = field(default_factory=dict)
+    """The law's own signals (``traces`` of its RuntimeLaw), by name."""
+    trace_labels: dict[str, str] = field(default_factory=dict)
+    """Their labels, with units."""
+    step_check: dict = field(default_factory=dict)
+    """The half-step check (simulation.step_check): the signal whose RMS moved most when
+    dt was halved, and by how much (a fraction)."""

@@ -23,6 +23,10 @@ class SimulationSpec(Section):
     and an ideal actuator, rk4 otherwise."""
     initial_state: dict[str, float] = {}
     """Non-zero initial plant states by name (e.g. zc: 0.03, phi: 0.03 for Sect. 4.2)."""
+    step_check: Positive | None = None
+    """Verify the step: every run is repeated at dt/2 and must change no signal's RMS by
+    more than this fraction (e.g. 0.005), or it stops as too coarse for its law: a stiff
+    adaptive law can run stably and wrongly at a step its gains do not allow."""
 
 
 class DerivedRatio(Section):
@@ -146,6 +150,9 @@ class ReportSpec(Section):
     that sweep many designs (Table 2.3, Table 6.2)."""
     plots: list[MetricPlot] = []
     """Metric plots, drawn after the other figures (see :class:`MetricPlot`)."""
+    spectra: list[str] = []
+    """Signals (by name, e.g. heave) whose single-sided amplitude spectrum is drawn for every
+    input (Fig. 4.4)."""
 
     @field_validator("plots")
     @classmethod

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from typing import ClassVar
 
+import numpy as np
+
 
 class RuntimeLaw:
     kind: ClassVar[str]
@@ -16,11 +18,28 @@ class RuntimeLaw:
     """The key under which metrics.json shows the parameters (controllers.<c>.design.<key>);
     None: not shown (a linear law's matrices, shown as the gain)."""
 
+    # A law may also define ``traces(t, xi, x, signals) -> {name: (label, values)}``: its
+    # own signals over a finished run (a sliding variable, tracking errors, estimates),
+    # with the label the report draws them under (unit included).
+
     @classmethod
     def from_parameters(cls, parameters: dict, vehicle):
         """The law (the :class:`~suspctl.controllers.protocol.Controller` the engines run)
         on ``vehicle``."""
         raise NotImplementedError
+
+
+class StaticLaw(RuntimeLaw):
+    """A law without states of its own: u = output(t, x)."""
+
+    n_states = 0
+
+    def initial_state(self) -> np.ndarray:
+        return np.zeros(0)
+
+    def derivative(self, t: float, xi: np.ndarray, x: np.ndarray, commanded: np.ndarray,
+                   applied: np.ndarray) -> np.ndarray:
+        return np.zeros(0)
 
 
 def build(law, vehicle):

@@ -49,7 +49,7 @@ def _details(experiment, evaluation, labels: dict[str, str]) -> list[Table]:
     for name, by_key in evaluation.runs.items():
         for key, run in by_key.items():
             extra = {k: v for k, v in run.items() if k not in evaluation.signals
-                     and k != "windows" and isinstance(v, dict)}
+                     and k not in ("windows", "traces") and isinstance(v, dict)}
             if extra:
                 tables.append(Table(["quantity", "value"], _rows(extra),
                                     f"{labels[name]}, input '{key}'"))

@@ -54,9 +54,20 @@ _MARKERS = ("o", "x", "^", "s")
 """The series of a metric plot, in order (with the line styles)."""
 
 
+def _legend_below(ax, handles=None, labels=None) -> None:
+    """The legend under the figure, outside every axes, in up to three columns."""
+    if handles is None:
+        handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        ax.figure.tight_layout()
+        ax.figure.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0),
+                         ncol=min(3, len(handles)), frameon=False)
+
+
 def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                    labels: dict[str, str], meta: dict[str, Signal], title: str) -> bytes:
-    """One panel per signal group, one colour per controller, one line style per corner."""
+    """One panel per signal group, one colour per controller, one line style per corner;
+    the controllers' legend under the last panel, each panel's corners beside it."""
     panels = _panels(meta)
     with plt.rc_context(_STYLE):
         fig, axes = plt.subplots(len(panels), 1, figsize=(7, 1.9 * len(panels)), sharex=True)
@@ -67,23 +78,24 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                 for j, name in enumerate(names):
                     s = meta[name]
                     y = signals[name] / s.limit if ratio else signals[name]
-                    label = labels[c] + (f" ({s.label})" if len(names) > 1 else "")
-                    ax.plot(t, y, color=f"C{i}", ls=_LINE_STYLES[j % 4], label=label)
+                    ax.plot(t, y, color=f"C{i % 10}", ls=_LINE_STYLES[j % 4],
+                            label=labels[c] if j == 0 else None)
+            first = meta[names[0]]
+            symbol = first.label if len(names) == 1 else first.kind.value.replace("_", " ")
             if ratio:
                 for lim in (-1, 1):
                     ax.axhline(lim, color="k", ls="--", lw=0.8)
-                first = meta[names[0]]
-                ax.set_ylabel(f"{first.label}/{first.label}max" if len(names) == 1
-                              else f"{first.kind.value.replace('_', ' ')} / limit")
+                ax.set_ylabel(f"{symbol} / limit (–)")
             else:
-                s = meta[names[0]]
-                symbol = s.label if len(names) == 1 else s.kind.value.replace("_", " ")
-                ax.set_ylabel(f"{symbol} ({s.unit})")
+                ax.set_ylabel(f"{symbol} ({first.unit})")
             if len(names) > 1:
-                ax.legend(loc="upper right", ncol=2, fontsize=6)
+                corners = [plt.Line2D([], [], color="k", ls=_LINE_STYLES[j % 4])
+                           for j in range(len(names))]
+                ax.legend(corners, [meta[n].label for n in names], loc="center left",
+                          bbox_to_anchor=(1.01, 0.5), fontsize=7, frameon=False)
         axes[0].set_title(title)
-        axes[0].legend(loc="upper right")
         axes[-1].set_xlabel("time (s)")
+        _legend_below(axes[-1], *axes[0].get_legend_handles_labels())
         fig.align_ylabels(axes)
         return _png(fig)
 
@@ -102,8 +114,8 @@ def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict
                     ax.plot(t, by_name[name], color=f"C{i}", label=labels[c])
             ax.set_ylabel(name)
         axes[0].set_title(title)
-        axes[0].legend(loc="best")
         axes[-1].set_xlabel("time (s)")
+        _legend_below(axes[-1], *axes[0].get_legend_handles_labels())
         return _png(fig)
 
 
@@ -122,7 +134,7 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
         ax.set_ylabel(f"max singular value, w → {output_label}")
         ax.set_title("Frequency response")
         zoom.set_title(f"{band[0]:g}–{band[1]:g} Hz")
-        ax.legend()
+        _legend_below(ax)
         return _png(fig)
 
 
@@ -144,7 +156,36 @@ def psds(curves: dict, labels: dict[str, str], road: str, output_label: str,
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel(f"PSD of {output_label} ({unit})²/Hz")
         ax.set_title(f"PSD of {output_label} on input '{road}'")
-        ax.legend(ncol=2)
+        _legend_below(ax)
+        return _png(fig)
+
+
+def amplitude_spectra(t: np.ndarray, runs: dict[str, np.ndarray], labels: dict[str, str],
+                      signal: Signal, title: str) -> bytes:
+    """The single-sided amplitude spectrum 2|X(f)|/N of one signal per controller (Fig. 4.4),
+    log-log, the zero frequency left out."""
+    with plt.rc_context(_STYLE):
+        fig, ax = plt.subplots(figsize=(7, 3.2))
+        dt = t[1] - t[0]
+        for i, (c, x) in enumerate(runs.items()):
+            f = np.fft.rfftfreq(x.size, dt)
+            amplitude = 2 * np.abs(np.fft.rfft(x)) / x.size
+            if amplitude[1:].any():
+                ax.loglog(f[1:], amplitude[1:], color=f"C{i % 10}", label=labels[c])
+        ax.set_xlabel("frequency (Hz)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        tops = [float(np.max(2 * np.abs(np.fft.rfft(x)) / x.size)) for x in runs.values()]
+        top = max(tops)
+        if top > 0:
+            ax.set_ylim(top * 1e-7, top * 3)
+        ax.set_ylabel(f"amplitude of {signal.label} ({signal.unit})")
+        ax.set_title(title)
+        zero = [labels[c] for c, peak in zip(runs, tops) if peak == 0]
+        if zero:
+            ax.text(0.01, 0.02, "zero: " + ", ".join(zero), transform=ax.transAxes,
+                    fontsize=7, va="bottom")
+        _legend_below(ax)
         return _png(fig)
 
 

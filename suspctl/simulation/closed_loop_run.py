@@ -93,5 +93,8 @@ def _rk4(vehicle, limits, law, chain, road, sim) -> dict:
     traj = simulate_rk4(model, law, road, sim.dt, actuator=Chain(*parts) if parts else Ideal(),
                         x0=initial_state(tuple(model.state_names), sim.initial_state),
                         bound=sim.divergence_bound)
+    traces = law.traces(traj.t, traj.xi, traj.x, traj.signals) if hasattr(law, "traces") else {}
     return {"state": traj.x, "controller_state": traj.xi, "actuator_state": traj.xa,
-            "commanded": traj.commanded, "applied": traj.applied, "signals": traj.signals}
+            "commanded": traj.commanded, "applied": traj.applied, "signals": traj.signals,
+            "traces": {n: v for n, (_, v) in traces.items()},
+            "trace_labels": {n: label for n, (label, _) in traces.items()}}

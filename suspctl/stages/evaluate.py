@@ -24,6 +24,7 @@ from suspctl.evaluation.certificate import certify
 from suspctl.evaluation.claims import check_claims
 from suspctl.evaluation.frequency import band_norm, response, sigma_of
 from suspctl.evaluation.metrics.run import actuator_use, run_metrics
+from suspctl.evaluation.metrics.settling import settling_time
 from suspctl.evaluation.psd import analytic_psd, estimated_psd
 from suspctl.evaluation.published import comparisons, derived_ratios
 from suspctl.roads.iso8608 import Iso8608Spec
@@ -130,14 +131,27 @@ def evaluate(spec: EvaluationInputs, designs: dict[str, Design],
     return dataclasses.replace(partial, claims=claims)
 
 
+def _trace_metrics(traces: dict[str, np.ndarray], dt: float) -> dict:
+    """RMS, peak and settling time of each signal a law reports (its errors, estimates)."""
+    return {n: {"rms": float(np.sqrt(np.mean(v**2))), "peak": float(np.max(np.abs(v))),
+                "settling_time": settling_time(v, dt)} for n, v in traces.items()}
+
+
 def _run_metrics(run: Run, chain: list, meta: dict, limits, dt: float,
                  windows: dict[str, list[float]]) -> dict:
     out = {"engine": run.engine, **run_metrics(run.signals, meta, dt)}
+    if run.traces:
+        out["traces"] = _trace_metrics(run.traces, dt)
     for name, (t0, t1) in windows.items():  # those the run reaches into
         inside = (run.t >= t0 - 1e-9 * dt) & (run.t <= t1 + 1e-9 * dt)
         if inside.sum() >= 2:
-            out.setdefault("windows", {})[name] = run_metrics(
-                {n: x[inside] for n, x in run.signals.items()}, meta, dt)
+            window = run_metrics({n: x[inside] for n, x in run.signals.items()}, meta, dt)
+            if run.traces:
+                window["traces"] = _trace_metrics(
+                    {n: v[inside] for n, v in run.traces.items()}, dt)
+            out.setdefault("windows", {})[name] = window
+    if run.step_check:
+        out["step_check"] = dict(run.step_check)
     if chain and run.commanded is not None:
         out["actuator"] = actuator_use(run.commanded, run.applied, dt)
     for a in chain:

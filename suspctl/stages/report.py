@@ -13,6 +13,7 @@ from suspctl.actuators.capabilities import DrawnStates
 from suspctl.artifacts.evaluation import Evaluation
 from suspctl.artifacts.report import ReportFiles
 from suspctl.artifacts.run import Run
+from suspctl.errors import ExperimentError
 from suspctl.reporting import figures
 from suspctl.reporting.content import experiment_document
 from suspctl.reporting.html import render_html
@@ -112,6 +113,14 @@ def report(experiment, evaluation: Evaluation,
                                          f"Actuator states on input '{key}'")
             captions = sorted({a.states_caption for c in drawn_states for a in drawers[c]})
             listed.append((path, f"Actuator states on input '{key}': {'; '.join(captions)}."))
+        traced = {c: {done[c][key].trace_labels[n]: v for n, v in done[c][key].traces.items()}
+                  for c in shown if done[c][key].traces}
+        if traced:
+            path = f"figures/law_signals_{key.replace('@', '_at_')}.png"
+            files[path] = figures.states(done[shown[0]][key].t, traced, labels,
+                                         f"Signals of the control laws on input '{key}'")
+            listed.append((path, f"Signals of the control laws on input '{key}' (sliding "
+                                 "variables, tracking errors, estimates), each law's own."))
     curves = evaluation.curves
     sigma = {k: v for k, v in curves.sigma_max.items() if k.split("@")[0] in drawn_ones}
     psd = {k: v for k, v in curves.psd.items() if k in drawn_ones}
@@ -131,6 +140,19 @@ def report(experiment, evaluation: Evaluation,
                                        meta[perf].unit)
             listed.append((path, f"PSD of {meta[perf].label} on input '{road}': Welch "
                                  f"estimate from the simulation and |G|²·Gq̇ of (3.77)."))
+    for i, name in enumerate(e.report.spectra):
+        if name not in meta:
+            raise ExperimentError(f"the model has no signal {name!r}; its signals are "
+                                  f"{', '.join(meta)}", key=f"report.spectra.{i}")
+        for road, variant, key in run_keys(e):
+            if not shown:
+                break
+            path = f"figures/spectrum_{name}_{key.replace('@', '_at_')}.png"
+            files[path] = figures.amplitude_spectra(
+                done[shown[0]][key].t, {c: done[c][key].signals[name] for c in shown}, labels,
+                meta[name], f"Amplitude spectrum of {meta[name].label} on input '{key}'")
+            listed.append((path, f"Single-sided amplitude spectrum of {meta[name].label} on "
+                                 f"input '{key}' (2|X(f)|/N of the whole record)."))
     for plot in plots:
         path = f"figures/plot_{plot.spec.name}.png"
         files[path] = figures.metric_plot(plot)

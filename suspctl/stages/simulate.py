@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
+
+import numpy as np
+
 from suspctl.artifacts.design import Design
 from suspctl.artifacts.run import Run
 from suspctl.controllers.law import build
-from suspctl.errors import ExperimentError
+from suspctl.errors import ExperimentError, SimulationDiverged
 from suspctl.roads.wheels import road_profile
 from suspctl.simulation.closed_loop_run import run_closed_loop
 
@@ -15,10 +19,29 @@ def simulate(vehicle, limits, actuator: list, design: Design, road, simulation) 
     if not design.usable:
         return None
     model = vehicle.build()
+    law = build(design.law, model)
     try:
         profile = road_profile(road, model.wheel_positions, simulation.dt)
     except ExperimentError as e:
         e.key = f"road.{e.key}"
         raise
-    return run_closed_loop(model, limits, build(design.law, model), actuator, profile,
-                           simulation)
+    run = run_closed_loop(model, limits, law, actuator, profile, simulation)
+    if simulation.step_check is None:
+        return run
+    half = simulation.model_copy(update={"dt": simulation.dt / 2})
+    fine = run_closed_loop(model, limits, law, actuator,
+                           road_profile(road, model.wheel_positions, half.dt), half)
+    name, change = max(((n, _rms_change(x, fine.signals[n][::2])) for n, x in run.signals.items()),
+                       key=lambda item: item[1])
+    if change > simulation.step_check:
+        raise SimulationDiverged(
+            f"the step dt = {simulation.dt:g} s is too large for this law: halving it moves "
+            f"the RMS of {name} by {change:.2%}, more than simulation.step_check = "
+            f"{simulation.step_check:.2%}; make simulation.dt smaller")
+    return dataclasses.replace(run, step_check={"signal": name, "change": change})
+
+
+def _rms_change(coarse: np.ndarray, fine: np.ndarray) -> float:
+    """|RMS(coarse) − RMS(fine)| / RMS(fine), on the coarse grid; 0 for two zero signals."""
+    a, b = (float(np.sqrt(np.mean(x**2))) for x in (coarse, fine))
+    return abs(a - b) / b if b > 0 else (0.0 if a == 0 else float("inf"))

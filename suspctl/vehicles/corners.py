@@ -82,7 +82,7 @@ AXES: dict[str, tuple[str, Kind, str]] = {
 }
 """Body axis → (name of its acceleration signal, that signal's kind, displacement unit)."""
 
-CORNER_SIGNALS = ("stroke", "tire_load", "force", "stroke_velocity")
+CORNER_SIGNALS = ("stroke", "tire_load", "tire_deflection", "force", "stroke_velocity")
 """The signals of each corner, in the order :meth:`CornerModel.signal_meta` lists them."""
 
 
@@ -245,15 +245,22 @@ class CornerModel:
         return {
             "stroke": Signal("stroke" + s, stroke, "m", Kind.STROKE, limits.stroke_max),
             "tire_load": Signal("tire_load" + s, tire, "N", Kind.TIRE_LOAD, load),
+            "tire_deflection": Signal("tire_deflection" + s, self._tire_deflection_label(c),
+                                      "m", Kind.TIRE_DEFLECTION),
             "force": Signal("force" + s, force, "N", Kind.FORCE, limits.force_max,
                             "stroke_velocity" + s, "stroke" + s),
             "stroke_velocity": Signal("stroke_velocity" + s, rate, "m/s", Kind.STROKE_VELOCITY),
         }
 
+    def _tire_deflection_label(self, c: int) -> str:
+        wheel = self.coordinates[self.corners.wheels[c]]
+        return f"{wheel}−zr" + (str(c + 1) if len(self.corner_names) > 1 else "")
+
     def signal_meta(self, limits: Limits) -> dict[str, Signal]:
         """Body accelerations and displacements, then per corner the stroke (limit
-        ``stroke_max``), the dynamic tire load Ft + Fb (limit the static load), the actuator
-        force (limit ``force_max``) and the stroke velocity."""
+        ``stroke_max``), the dynamic tire load Ft + Fb (limit the static load), the tire
+        deflection zw − zr (Table 4.2's "zu", Figs. 4.7, 5.13; no limit: the load carries
+        it), the actuator force (limit ``force_max``) and the stroke velocity."""
         out = [Signal(AXES[axis][0], acc, AXES[axis][2] + "/s²", AXES[axis][1])
                for axis, _, acc in self.axes]
         out += [Signal(axis, sym, AXES[axis][2], Kind.DISPLACEMENT) for axis, sym, _ in self.axes]
@@ -280,8 +287,9 @@ class CornerModel:
             out[axis] = q[j]
         for c in range(len(self.corner_names)):
             s = self._suffix(c)
-            out.update({"stroke" + s: dy[c], "tire_load" + s: tire[c], "force" + s: u[c],
-                        "stroke_velocity" + s: dyd[c]})
+            out.update({"stroke" + s: dy[c], "tire_load" + s: tire[c],
+                        "tire_deflection" + s: q[self.corners.wheels[c]] - zr[c],
+                        "force" + s: u[c], "stroke_velocity" + s: dyd[c]})
         return out
 
     # -- linearisation -------------------------------------------------------------------------
@@ -325,9 +333,14 @@ class CornerModel:
             stroke, stroke_velocity, tire = np.zeros(n), np.zeros(n), np.zeros(n)
             stroke[pos], stroke_velocity[vel] = c.arms[k], c.arms[k]
             tire[pos], tire[vel] = c.kt[k] * P[k], c.bt[k] * P[k]
+            deflection = np.zeros(n)
+            deflection[pos] = P[k]
             rows["stroke" + s] = (stroke, np.zeros(n_c), np.zeros(n_w))
             rows["stroke_velocity" + s] = (stroke_velocity, np.zeros(n_c), np.zeros(n_w))
             rows["tire_load" + s] = (tire, np.zeros(n_c), -tire_road[k])
+            deflection_road = np.zeros(n_w)
+            deflection_road[k] = -1.0  # zr of corner k is the first block of w
+            rows["tire_deflection" + s] = (deflection, np.zeros(n_c), deflection_road)
             rows["force" + s] = (np.zeros(n), np.eye(n_c)[k], np.zeros(n_w))
         outputs = tuple(OutputMap(sig, *(np.atleast_2d(r).astype(float) for r in rows[name]))
                         for name, sig in self.signal_meta(limits).items())
