@@ -15,12 +15,18 @@ from suspctl.errors import ExperimentError
 from suspctl.vehicles.half_car import HalfCar
 
 
-def common(parameters: dict, vehicle) -> dict:
-    """The shared keyword arguments of the laws, from a design's parameters."""
+def half_car_model(vehicle, model_params: dict[str, float]) -> HalfCar:
+    """The half car a law compensates: the vehicle with ``model_params`` in place of its
+    own spring and damper coefficients."""
     if not isinstance(vehicle, HalfCar):
         raise ExperimentError("this law is written for the half car", key="type")
+    return dataclasses.replace(vehicle, **model_params)
+
+
+def common(parameters: dict, vehicle) -> dict:
+    """The shared keyword arguments of the laws, from a design's parameters."""
     p = parameters
-    return {"body": BodyAxes(dataclasses.replace(vehicle, **p["model_params"])),
+    return {"body": BodyAxes(half_car_model(vehicle, p["model_params"])),
             "k_position": np.asarray(p["k_position"], dtype=float),
             "k_velocity": np.asarray(p["k_velocity"], dtype=float),
             "rate": np.asarray(p["rate"], dtype=float),

@@ -21,7 +21,7 @@ class AdaptiveBacksteppingSpec(BodyLoopSpec):
     law_kind: ClassVar[str] = "adaptive_backstepping"
     reads_initial_state: ClassVar[bool] = True
 
-    def law_parameters(self, initial_state: dict[str, float]) -> dict:
+    def loop_parameters(self, initial_state: dict[str, float]) -> dict:
         """The references start where the body does, (4.74): x_jr(0) = x_j(0),
         ẋ_jr(0) = x_{j+1}(0), from simulation.initial_state (zc, zc_dot, phi, phi_dot;
         missing ones 0)."""

@@ -66,7 +66,7 @@ class SaturatedArcSpec(BodyLoopSpec):
             raise ValueError("Theorem 5.3 needs ka < k2 and ka < k4")
         return self
 
-    def law_parameters(self, initial_state: dict[str, float]) -> dict:
+    def loop_parameters(self, initial_state: dict[str, float]) -> dict:
         return {"bound": [self.h, self.h], "epsilon": self.epsilon, "ka": self.ka,
                 "reference_filter": self.reference_filter,
                 "anti_windup": ({"ko": [self.ko, self.ko], "kl": self.kl, "m": self.m,
