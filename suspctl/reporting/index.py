@@ -12,6 +12,7 @@ from suspctl.reporting.document import Document, Heading, Link, Paragraph, Table
 from suspctl.reporting.html import render_html
 from suspctl.reporting.measures import common_measures
 from suspctl.reporting.pdf import render_pdf
+from suspctl.reporting.suspension_kinds import COLUMNS as KIND_COLUMNS, kinds_rows
 
 
 def _summary_rows(m: dict) -> list[list[str]]:
@@ -38,6 +39,14 @@ def index_document(reports: Path) -> Document:
                   [[m["experiment"], m.get("book_section", ""), m.get("title", ""),
                     ", ".join(c["label"] for c in m["controllers"].values()),
                     Link("HTML", f"{m['experiment']}/index.html")] for m in experiments]))
+    doc.add(Heading("Suspension kinds"))
+    doc.add(Paragraph("Every run classed by its suspension: passive, active with an ideal "
+                      "actuator, or with a saturated, delayed or sampled, faulty or "
+                      "self-powered actuator chain. Body (heave) RMS acceleration relative "
+                      "to the passive run of the same experiment and input (below 1: better "
+                      "than passive), and the runs whose stroke, tire and force peak ratios "
+                      "all stay below 1."))
+    doc.add(Table(KIND_COLUMNS, kinds_rows(experiments)))
     doc.add(Heading("Suspensions compared"))
     doc.add(Paragraph("Common measures of every run: RMS and ISO 2631-1 weighted RMS of the "
                       "body (heave) acceleration, the largest peak ratios to the stroke limit, "

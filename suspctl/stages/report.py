@@ -73,6 +73,7 @@ def report(experiment, evaluation: Evaluation,
     measured = evaluation.metrics()
     for c, tree in measured["controllers"].items():
         tree["label"] = labels[c]
+        tree["actuators"] = [a.type for a in e.controllers[c.split("@")[0]].actuator]
     metrics = {
         "experiment": e.name, "title": e.title, "book_section": e.book_section,
         "provenance": provenance(exp),
