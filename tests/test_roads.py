@@ -119,3 +119,44 @@ def test_road_velocity_psd_is_flat_1_12():
 def test_one_roughness_only():
     with pytest.raises(ValueError):
         Iso8608Spec(type="iso8608", road_class="C", roughness=1e-6, speed=1, duration=1)
+
+
+def test_iso_road_reads_one_sided_by_default():
+    """ISO 8608's one-sided PSD is the default, so experiments that do not say keep their road."""
+    spec = Iso8608Spec(type="iso8608", road_class="C", speed=12.5, duration=4, seed=3)
+    assert spec.convention == "one_sided"
+    t = time_grid(4, 1e-3)
+    explicit = spec.model_copy(update={"convention": "one_sided"})
+    np.testing.assert_array_equal(spec.profile(t, np.zeros(1)).z,
+                                  explicit.profile(t, np.zeros(1)).z)
+
+
+def test_two_sided_road_is_the_one_sided_road_scaled_by_root_two():
+    spec = Iso8608Spec(type="iso8608", road_class="D", speed=20, duration=5, seed=5)
+    two = spec.model_copy(update={"convention": "two_sided"})
+    t = time_grid(5, 1e-3)
+    a, b = spec.profile(t, np.zeros(1)), two.profile(t, np.zeros(1))
+    np.testing.assert_allclose(b.z, np.sqrt(2) * a.z, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(b.zdot, np.sqrt(2) * a.zdot, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("convention, sides", [("one_sided", 1), ("two_sided", 2)])
+def test_iso_road_variance_is_the_closed_form_of_its_convention(convention, sides):
+    """σz² = s·Gq(n0)·n0²·(1/n_min − 1/n_max) and σż² = s·4π²·Gq(n0)·n0²·V²·(n_max − n_min)
+    (s = 1 one-sided, ISO 8608; s = 2 two-sided, the book's (1.14)/(1.16)), written out here
+    independently of the spec's methods; the realisation's mean squares over the record."""
+    gq, n0, V, n_min, n_max = 256e-6, 0.1, 12.5, 0.011, 2.83
+    spec = Iso8608Spec(type="iso8608", road_class="C", speed=V, duration=800, seed=9,
+                       convention=convention)
+    r = spec.profile(time_grid(800, 2e-3), np.zeros(1))
+    var_z = sides * gq * n0**2 * (1 / n_min - 1 / n_max)
+    var_zdot = sides * 4 * np.pi**2 * gq * n0**2 * V**2 * (n_max - n_min)
+    assert np.mean(r.z[0] ** 2) == pytest.approx(var_z, rel=0.01)
+    assert np.mean(r.zdot[0] ** 2) == pytest.approx(var_zdot, rel=0.01)
+    assert spec.displacement_sigma() ** 2 == pytest.approx(var_z, rel=1e-12)
+    assert spec.velocity_psd() * V * (n_max - n_min) == pytest.approx(var_zdot, rel=1e-12)
+
+
+def test_unknown_convention_is_rejected():
+    with pytest.raises(ValueError, match="convention"):
+        Iso8608Spec(type="iso8608", road_class="C", speed=1, duration=1, convention="both")
