@@ -86,23 +86,26 @@ class RegenerativeMotor:
 
     def circuit(self, voltage, desired_current, velocity) -> Circuit:
         """Mode, switches, Rvar and current for capacitor voltages ec (V), desired currents
-        i* (A) and stroke velocities v (m/s) (see the module docstring)."""
+        i* (A) and stroke velocities v (m/s) (see the module docstring). The switches put
+        p·ec in the loop, whose voltage p·ec − ki·v drives i through R + Rvar; Rvar =
+        (p·ec − ki·v)/i* − R makes i = i* wherever that is not negative, and elsewhere
+        Rvar = 0 and the current falls short."""
         R, ki = self.resistance, self.force_constant
         ec, i_star, v = (np.asarray(a, dtype=float) for a in (voltage, desired_current, velocity))
         mode = classify(R, ki, i_star, v)
         sigma = np.where(v != 0, np.sign(v), np.sign(i_star))
         emf, need = ki * np.abs(v), np.abs(i_star)
-        drive, brake = mode == DRIVE, mode == BRAKE
-        with np.errstate(divide="ignore", invalid="ignore"):
-            drive_on = drive & (ec > emf) & (need > 0)
-            brake_on = brake & (ec > 0)
-            charging = (mode == REGENERATION) & (emf - ec >= R * need)
-            resistor = np.where(
-                drive, np.where(drive_on, np.maximum((ec - emf) / need - R, 0.0), np.inf),
-                np.where(brake, np.where(brake_on, np.maximum((ec + emf) / need - R, 0.0), 0.0),
-                         np.where(charging, (emf - ec) / need - R, emf / need - R)))
-        polarity = np.where(drive_on | charging, sigma, np.where(brake_on, -sigma, 0.0))
-        current = (polarity * ec - ki * v) / (R + resistor)  # 0 through the open switch S
+        drive = mode == DRIVE
+        closed = ~drive | ((ec > emf) & (need > 0))  # S opens in drive below the back EMF
+        charging = (mode == REGENERATION) & (emf - ec >= R * need)
+        polarity = np.where((drive & closed) | charging, sigma,
+                            np.where((mode == BRAKE) & (ec > 0), -sigma, 0.0))
+        loop = polarity * ec - ki * v
+        # Closed, i* ≠ 0 (brake and regeneration have i·v < 0): R + Rvar for i = i*.
+        needed = np.divide(loop, i_star, out=np.zeros_like(loop), where=closed)
+        exact = closed & (needed >= R)
+        resistor = np.where(exact, needed - R, np.where(closed, 0.0, np.inf))
+        current = np.where(exact, i_star, np.where(closed, loop / R, 0.0))
         return Circuit(current, polarity, resistor, mode)
 
     def capacitor_work(self, voltage) -> np.ndarray:
@@ -112,11 +115,14 @@ class RegenerativeMotor:
 
 
 class _MotorRun:
-    """n motors; state [ec (n); Q (n)]."""
+    """n motors; state [ec (n); Q (n)]. The engine asks for the applied force and then for
+    the derivative at the same stage, so the stage's circuit is kept for the second call
+    (it is most of the run's time)."""
 
     def __init__(self, motor: RegenerativeMotor, n: int):
         self.motor, self.n = motor, n
         self.n_states = 2 * n
+        self._stage: tuple[bytes, Circuit] | None = None
 
     def initial_state(self) -> np.ndarray:
         return np.concatenate([np.full(self.n, float(self.motor.initial_voltage)),
@@ -127,8 +133,12 @@ class _MotorRun:
         pass
 
     def _circuit(self, xa: np.ndarray, commanded: np.ndarray, x: np.ndarray) -> Circuit:
-        m = self.motor
-        return m.circuit(xa[:self.n], commanded / m.force_constant, m.stroke_velocity(x))
+        ec = xa[:self.n]
+        key = ec.tobytes() + np.asarray(commanded).tobytes() + x.tobytes()
+        if self._stage is None or self._stage[0] != key:
+            m = self.motor
+            self._stage = key, m.circuit(ec, commanded / m.force_constant, m.stroke_velocity(x))
+        return self._stage[1]
 
     def applied(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                 x: np.ndarray) -> np.ndarray:
