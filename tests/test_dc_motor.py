@@ -12,7 +12,8 @@ from suspctl.actuators.dc_motor_spec import DCMotorRegenerativeSpec
 from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
-from suspctl.evaluation.self_powered import BRAKE, DRIVE, REGENERATION, run_energy
+from suspctl.evaluation.self_powered import (BRAKE, DRIVE, REGENERATION, run_energy,
+                                             white_noise_criterion)
 from suspctl.roads.iso8608 import Iso8608Spec
 from suspctl.roads.profile import time_grid
 from suspctl.simulation.linear import simulate as simulate_exact
@@ -128,3 +129,58 @@ def test_spec_builds_the_motor_on_the_vehicle_stroke_velocity():
         DCMotorRegenerativeSpec.model_validate(
             {"type": "dc_motor_regenerative", "resistance": 0.0, "force_constant": 88.0,
              "capacitance": 165.0, "initial_voltage": 48.0})
+
+
+def test_the_capacitor_takes_no_more_than_the_circuit_floor_allows():
+    """A capacitor large enough to hold its voltage: W_C ≥ its charging part ≥ the floor for
+    this motor at the best constant voltage ≥ the floor for any motor; and a run started at
+    that best voltage takes about the floor while charging (the floor is the circuit's, not
+    a loose bound)."""
+    model = LinearVehicle.of(quarter_car(), LIMITS)
+    dt = 1e-3
+    profile = road(duration=4.0, dt=dt)
+
+    def account(voltage):
+        m = motor(capacitance=500.0, initial_voltage=voltage)
+        traj = simulate(model, K_2_44, profile, dt, actuator=m)
+        return run_energy(m, traj.xa, traj.commanded, traj.signals["stroke_velocity"][None],
+                          dt)
+
+    a = account(5.0)
+    assert a["capacitor_work"] >= a["mechanical_work"]
+    assert a["capacitor_work"] >= a["capacitor_work_charging"]
+    assert a["capacitor_work_charging"] >= a["capacitor_work_floor"]
+    assert a["capacitor_work_floor"] >= a["capacitor_work_floor_any_motor"]
+    assert a["capacitor_work_charging"] < 0 and a["initial_voltage"] == 5.0
+    best = a["capacitor_work_floor_voltage"][0]
+    at_best = account(best)
+    assert at_best["capacitor_work_charging"] == pytest.approx(at_best["capacitor_work_floor"],
+                                                               rel=0.03)
+
+
+def test_loop_metrics_give_the_criterion_over_motors_and_both_road_conventions():
+    spec = DCMotorRegenerativeSpec.model_validate(
+        {"type": "dc_motor_regenerative", "resistance": 16.06, "force_constant": 88.0,
+         "capacitance": 165.0, "initial_voltage": 12.0})
+    plant = quarter_car().linear_plant(LIMITS)
+    cl = close_loop(plant, K_2_44)
+    one = Iso8608Spec(type="iso8608", road_class="C", speed=12.5, duration=8.0, seed=1)
+    two = one.model_copy(update={"convention": "two_sided"})
+    out = spec.loop_metrics(cl, {"one": one, "two": two}, plant, K_2_44)
+    assert out["motor_damping"] == pytest.approx(88.0**2 / 16.06)
+    assert out["self_powered"] is False and out["white_noise"]["gramian"] > 0
+    assert out["threshold_damping"] > out["motor_damping"]
+    grid = out["over_motor_damping"]
+    middle = len(grid["motor_damping"]) // 2
+    assert grid["motor_damping"][middle] == pytest.approx(out["threshold_damping"])
+    assert grid["white_noise"][middle] == pytest.approx(0.0, abs=1e-6 * out["force_power"])
+    for c, e_s in zip(grid["motor_damping"][::4], grid["white_noise"][::4]):
+        # A motor with this ki²/R: ki = 88 N/A, R = ki²/c.
+        direct = white_noise_criterion(cl, 88.0**2 / c, 88.0)["gramian"]
+        assert e_s == pytest.approx(direct, rel=1e-9, abs=1e-9 * out["force_power"])
+    assert out["two"]["average_power"] == pytest.approx(2 * out["one"]["average_power"])
+    assert out["one"]["energy_over_duration"] == pytest.approx(8.0 * out["one"]["average_power"])
+    assert np.allclose(grid["two"], 2 * np.array(grid["one"]))
+    assert 0.5 < out["one"]["band_share_force_power"] < 1
+    assert out["white_noise"]["frequency_integral"] >= out["force_velocity_power"] \
+        >= out["power_balance_bound"]

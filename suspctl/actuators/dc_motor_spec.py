@@ -14,10 +14,16 @@ from suspctl.actuators.dc_motor import RegenerativeMotor
 from suspctl.actuators.spec import ActuatorSpec
 from suspctl.limits import Limits
 from suspctl.section import NonNegative, Positive
-from suspctl.evaluation.self_powered import (criterion, iso_road_psd, run_energy, sign_map,
-                                             white_noise_criterion)
+from suspctl.evaluation.self_powered import (iso_road_psd, power_balance_bound, run_energy,
+                                             sign_map, white_noise_criterion,
+                                             white_noise_powers)
 from suspctl.roads.iso8608 import Iso8608Spec
 from suspctl.vehicles.signals import Kind
+
+MOTOR_DAMPING_SPAN = 4.0
+"""The loop metrics give Ē_s of other motors for ki²/R from the law's threshold divided by
+this to the threshold times it (17 points, evenly on a log scale, the threshold the
+middle one)."""
 
 
 class DCMotorRegenerativeSpec(ActuatorSpec, LoopMetrics, RunAccount, DrawnStates):
@@ -58,20 +64,45 @@ class DCMotorRegenerativeSpec(ActuatorSpec, LoopMetrics, RunAccount, DrawnStates
                 for i in range(n)}
 
     def loop_metrics(self, cl, inputs: dict, plant, law) -> dict:
-        """Ē_s of (8.11)–(8.13) for the ideal closed loop with this motor: white noise (two
-        ways) and each ISO road of the experiment; negative: self-powered. And the sign
-        map's summary: Ē_s = (R/ki²)·E[F²] + E[F·v], so the law scaled by α is self-powered
-        by a motor exactly when its shorted damping ki²/R exceeds E[F²]/(−E[F·v])."""
+        """Ē_s of (8.11)–(8.13) (W) for the ideal closed loop with this motor; negative:
+        self-powered. Ē_s = (R/ki²)·E[F²] + E[F·v] for unit-intensity white road velocity,
+        so the law is self-powered by a motor exactly when its shorted damping ki²/R
+        (motor_damping) exceeds E[F²]/(−E[F·v]) (threshold_damping); power_balance_bound
+        is the least E[F·v] any law reaches on this car, so Ē_s ≥ E[F·v] ≥ it.
+        over_motor_damping: Ē_s of other motors (ki²/R on a grid) for the same law, for
+        white noise and on each road; sign_map: the law scaled. Each ISO road of the
+        experiment: Ē_s with its G0 and band (average_power, W), that times the input's
+        duration (energy_over_duration, J: what the source would supply over the run for
+        the law's exact force with no series resistor), and the shares of the white-noise
+        E[F²] and E[F·v] that the road's band holds."""
+        R, ki = self.resistance, self.force_constant
+        p_ff, p_fv = white_noise_powers(cl)
+        threshold = p_ff / -p_fv if p_fv < 0 else float("inf")
+        centre = threshold if np.isfinite(threshold) else ki**2 / R
+        damping = centre * np.geomspace(1 / MOTOR_DAMPING_SPAN, MOTOR_DAMPING_SPAN, 17)
         scales = [0.25, 0.5, 0.75, 1.0, 1.5]
-        m = sign_map(plant, law, [self.resistance], [self.force_constant], scales)
-        out = {"white_noise": white_noise_criterion(cl, self.resistance, self.force_constant),
-               "sign_map": {"motor_damping": self.force_constant**2 / self.resistance,
-                            "gain_scale": scales,
+        m = sign_map(plant, law, [R], [ki], scales)
+        white = white_noise_criterion(cl, R, ki)
+        out = {"motor_damping": ki**2 / R,
+               "white_noise": white,
+               "self_powered": bool(white["frequency_integral"] < 0),
+               "force_power": p_ff, "force_velocity_power": p_fv,
+               "threshold_damping": threshold,
+               "power_balance_bound": power_balance_bound(plant),
+               "over_motor_damping": {"motor_damping": damping.tolist(),
+                                      "white_noise": (p_ff / damping + p_fv).tolist()},
+               "sign_map": {"gain_scale": scales,
                             "threshold_damping": m["threshold_damping"].tolist(),
                             "self_powered": m["self_powered"][:, 0, 0].tolist()}}
         for name, spec in inputs.items():
             if isinstance(spec, Iso8608Spec):
                 level, band = iso_road_psd(spec)
-                out[name] = criterion(cl, self.resistance, self.force_constant, level=level,
-                                      band=band)
+                road = sign_map(plant, law, [R], [ki], [1.0], level=level, band=band)
+                ff, fv = road["force_power"][0], road["force_velocity_power"][0]
+                power = float(road["average_power"][0, 0, 0])
+                out[name] = {"average_power": power,
+                             "energy_over_duration": power * spec.duration,
+                             "band_share_force_power": ff / (level * p_ff),
+                             "band_share_force_velocity_power": fv / (level * p_fv)}
+                out["over_motor_damping"][name] = (ff / damping + fv).tolist()
         return out
