@@ -26,11 +26,11 @@ def test_rows_relate_each_run_to_its_own_passive_and_count_the_limits():
                           "f": ("entire_hinf", ["faulty"])},
                     {"p": (2.0, 0.5), "k": (1.0, 0.9), "f": (3.0, 1.2)})
     b = _experiment("b", {"p": ("passive", []), "k": ("entire_hinf", [])},
-                    {"p": (4.0, 0.5), "k": (1.0, 0.5)})
+                    {"p": (4.0, 0.5), "k": (1.0, 1.0)})
     rows = {r[0]: r for r in kinds_rows([a, b])}
     assert list(rows) == ["passive", "active (ideal actuator)", "faulty"]
     active = rows["active (ideal actuator)"]
     assert active[1:3] == ["2", "2"]
     assert float(active[3]) == 0.375  # median of 1/2 and 1/4
-    assert active[5] == "2 of 2"
+    assert active[5] == "2 of 2"  # a ratio of exactly 1 (on the limit) keeps it
     assert rows["faulty"][3] == "1.5" and rows["faulty"][5] == "0 of 1"

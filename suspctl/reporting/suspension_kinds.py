@@ -2,7 +2,7 @@
 every experiment classed as passive, active (ideal actuator), saturated, delayed or
 sampled, faulty or self-powered, and each kind summarised by its body acceleration
 relative to the passive run of the same experiment and input, and by how many of its runs
-keep every constraint."""
+keep every constraint (peak ratios at most 1: a saturated force on its limit keeps it)."""
 
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ def kinds_rows(experiments: list[dict]) -> list[list[str]]:
             if base and measures[_RMS] is not None and base[_RMS]:
                 k["rel"].append(measures[_RMS] / base[_RMS])
             ratios = [measures[r] for r in _RATIOS if measures[r] is not None]
-            k["within"] += all(r < 1.0 for r in ratios)
+            k["within"] += all(r <= 1.0 + 1e-9 for r in ratios)  # a clipped force sits at 1
     rows = []
     for kind in KINDS:
         if kind not in by_kind:
