@@ -71,16 +71,21 @@ def put(tree: dict, path: str, value: Any) -> None:
 
 def expand(tree: Any, path: str) -> list[str]:
     """The concrete paths of ``path``, each ``*`` component replaced by every index of the
-    list there (``gain.*.0`` → ``gain.0.0``, ``gain.1.0``, …)."""
+    list there (``gain.*.0`` → ``gain.0.0``, ``gain.1.0``, …) or every key of the mapping,
+    in order (``sweep.points.*.values.h``)."""
     head, star, tail = path.partition(".*")
     if not star:
         return [path]
     node = get(tree, head)
     if isinstance(node, np.ndarray):
         node = node.tolist()
-    if not isinstance(node, (list, tuple)):
+    if isinstance(node, dict):
+        components = [str(k) for k in node]
+    elif isinstance(node, (list, tuple)):
+        components = [str(i) for i in range(len(node))]
+    else:
         raise PathError("*", head + ".*")
-    return [p for i in range(len(node)) for p in expand(tree, f"{head}.{i}{tail}")]
+    return [p for k in components for p in expand(tree, f"{head}.{k}{tail}")]
 
 
 def leaves(tree: Any, prefix: str = "", *, into_lists: bool = True,

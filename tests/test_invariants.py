@@ -79,6 +79,28 @@ def test_each_rule_fails_when_broken(change, rule, path):
     assert (rule, path) in _broken(change)
 
 
+def _with_point(m: dict) -> dict:
+    """The metrics with a sweep point h=0p02 holding a copy of design k."""
+    m["sweep"] = {"points": {"h=0p02": {"values": {"h": 0.02}, "controllers": {
+        "k": copy.deepcopy(m["controllers"]["k"])}, "runs": {"k": {}}}}}
+    return m["sweep"]["points"]["h=0p02"]["controllers"]["k"]
+
+
+P = "sweep.points.h=0p02.controllers.k"
+
+
+@pytest.mark.parametrize("change, rule, path", [
+    (lambda k: k["lmi"].update(holds=False), "lmi", f"{P}.lmi.holds"),
+    (lambda k: k["certificate"]["delayed"]["nominal"].update(stable=False), "certificate",
+     f"{P}.certificate.delayed.nominal.stable"),
+    (lambda k: k["certificate"]["hinf"].update(rel_diff=1.0), "cross-check",
+     f"{P}.certificate.hinf.rel_diff"),
+])
+def test_a_sweep_points_designs_are_held_to_the_same_rules(change, rule, path):
+    assert _broken(lambda m: _with_point(m)) == []
+    assert _broken(lambda m: change(_with_point(m))) == [(rule, path)]
+
+
 def test_a_design_without_a_guarantee_is_not_held_to_one():
     assert _broken(lambda m: m["controllers"]["k"].update(status="given")
                    or m["controllers"]["k"]["lmi"].update(holds=False)) == []

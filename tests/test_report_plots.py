@@ -206,3 +206,26 @@ def test_per_key_series_draw_one_line_per_key_on_a_log_axis():
     assert [line.label for line in plot.lines] == ["from w1", "from w2"]
     assert [line.colour for line in plot.lines] == [0, 1]
     assert plot.lines[1].y.tolist() == [1.0, 0.5]
+
+
+def test_a_sweeps_points_are_drawn_by_wildcard_and_per_key_skipping_infeasible_designs():
+    """γ against h over every point (a * over the points' mapping), and a curve per point
+    of λ̄ that skips the point whose design is infeasible and lacks the path."""
+    point = lambda v, status, h2: {"values": {"lbar": v}, "controllers": {  # noqa: E731
+        "cg": {"status": status, "gamma": None if h2 is None else 2.0 + v / 100,
+               "lmi": {} if h2 is None else {"check": {"load": [-v, v], "h2": h2}}}}}
+    metrics = {"controllers": {}, "sweep": {"points": {
+        "lbar=32": point(32, "optimal", [1.0, 1.1]), "lbar=64": point(64, "optimal", [1.2, 1.3]),
+        "lbar=144": point(144, "infeasible", None)}}}
+    gamma = {"x": "sweep.points.*.values.lbar", "y": "sweep.points.*.controllers.cg.gamma"}
+    (line,) = resolve_plot(metrics, plot(series=[gamma]), [], "k").lines
+    np.testing.assert_array_equal(line.x, [32, 64])
+    curves = {"label": "λ̄ = {k} kg", "per_key": ["32", "64", "144"],
+              "x": "sweep.points.lbar={k}.controllers.cg.lmi.check.load",
+              "y": "sweep.points.lbar={k}.controllers.cg.lmi.check.h2"}
+    resolved = resolve_plot(metrics, plot(series=[curves]), [], "k")
+    assert [line.label for line in resolved.lines] == ["λ̄ = 32 kg", "λ̄ = 64 kg"]
+    assert "λ̄ = 144 kg (infeasible)" in resolved.caption
+    metrics["sweep"]["points"]["lbar=144"]["controllers"]["cg"]["status"] = "optimal"
+    with pytest.raises(ExperimentError, match="no 'check'"):
+        resolve_plot(metrics, plot(series=[curves]), [], "k")

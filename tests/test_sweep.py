@@ -19,6 +19,7 @@ from suspctl.config.loader import load_experiment
 from suspctl.errors import ExperimentError
 from suspctl.pipeline import api
 from suspctl.pipeline.executor import Executor
+from suspctl.stages.report import metrics_json
 
 K = [10098.0, 49655.0, -1896.0, 909.0]
 
@@ -56,7 +57,7 @@ def test_every_executor_gives_the_same_metrics_and_cache_entries(write_experimen
     for kind in ("serial", "processes", "dask"):
         cache = tmp_path / f"cache_{kind}"
         ev = api.evaluate(path, cache_dir=cache, executor=Executor(kind, jobs=2))
-        results[kind] = (json.dumps(ev.study.metrics(), sort_keys=True),
+        results[kind] = (metrics_json(ev.study.metrics()),
                          ev.study.tables, _entries(cache))
     assert results["serial"][0] == results["processes"][0] == results["dask"][0]
     assert results["serial"][1] == results["processes"][1] == results["dask"][1]
@@ -151,6 +152,13 @@ def test_two_sweeps_sharing_points_share_their_entries(write_experiment, study_d
     (lambda d: d["sweep"].update(grid="zip", parameters=d["sweep"]["parameters"] + [
         {"key": "limits.force_max", "name": "umax", "values": [1.0]}]),
      "sweep", "as many values"),
+    (lambda d: d["sweep"].update(controllers=["held", "absent"]), "sweep.controllers",
+     "no controller 'absent'"),
+    (lambda d: d["sweep"].update(controllers=["active"], parameters=[
+        {"key": "controllers.held.actuator.0.period", "name": "h", "values": [0.01, 0.02]}]),
+     "sweep.parameters.0.key", "leaves out of the points"),
+    (lambda d: d["sweep"]["parameters"][0].update(key=["vehicle.params.ms"] * 2),
+     "sweep.parameters.0", "a key is given twice"),
     (lambda d: d["monte_carlo"]["parameters"].update(
         mass={"distribution": "uniform", "low": 1.0, "high": 2.0}),
      "monte_carlo.parameters.mass", "not a parameter"),
@@ -165,6 +173,26 @@ def test_bad_sweeps_and_samples_name_file_key_and_reason(write_experiment, study
     with pytest.raises(ExperimentError) as e:
         load_experiment(path)
     assert e.value.file == str(path) and e.value.key == key and reason in e.value.reason
+
+
+def test_a_sweep_of_some_controllers_sets_every_key_of_a_parameter(write_experiment,
+                                                                  study_data, tmp_path):
+    """One value set at two keys (two designs swept together, as Table 2.3's λ̄), and points
+    that design and run only the controllers the sweep names."""
+    study_data.pop("monte_carlo")
+    study_data["controllers"]["twin"] = {**study_data["controllers"]["held"], "label": "twin"}
+    study_data["sweep"] = {"controllers": ["held", "twin"], "parameters": [
+        {"key": ["controllers.held.actuator.0.period", "controllers.twin.actuator.0.period"],
+         "name": "h", "unit": "s", "values": [0.004, 0.02]}]}
+    ev = api.evaluate(write_experiment(study_data), cache_dir=tmp_path / "cache")
+    points = ev.study.sweep["points"]
+    assert list(points) == ["h=0p004", "h=0p02"]
+    for point in points.values():
+        assert list(point["controllers"]) == list(point["runs"]) == ["held", "twin"]
+        assert point["runs"]["held"] == point["runs"]["twin"]
+    rms = [points[p]["runs"]["held"]["bump"]["body_acc"]["rms"] for p in points]
+    assert rms[0] != rms[1]
+    assert "passive" in ev.controllers and "passive" not in points["h=0p02"]["controllers"]
 
 
 def test_a_kept_sampled_data_program_gives_the_design_a_fresh_one_does():
@@ -185,3 +213,46 @@ def test_a_kept_sampled_data_program_gives_the_design_a_fresh_one_does():
     fresh = specs[1].design(family, base.limits)
     assert kept[1].gamma == fresh.gamma and np.array_equal(kept[1].gain, fresh.gain)
     assert kept[0].gamma < kept[1].gamma
+
+
+def test_the_sweep_tables_count_each_points_checks_and_leave_variants_to_the_csv(
+        small_file):
+    from suspctl.artifacts.study import Study
+    from suspctl.reporting.study_tables import study_blocks
+
+    e = load_experiment(small_file)
+    plant = e.vehicle.build().linear_plant(e.limits)
+    meta = {o.signal.name: o.signal for o in plant.outputs}
+
+    def point(h: float, stable: bool) -> dict:
+        run = {"body_acc": {"rms": 0.5}, "stroke": {"peak_ratio": 0.4}}
+        return {"values": {"h": h}, "controllers": {"k": {
+            "status": "optimal", "gamma": 2.0, "lmi": {"holds": True},
+            "certificate": {"stable": stable, "achieved_within_gamma": True,
+                            "gamma_norm": "h2", "achieved_for_gamma": 1.9}}},
+            "runs": {"k": {"bump": run, "bump@heavy": run}}}
+
+    sweep = {"grid": "product", "points": {"h=0p01": point(0.01, True),
+                                           "h=0p02": point(0.02, False)},
+             "parameters": [{"name": "h", "key": "x", "label": "period", "unit": "s",
+                             "values": [0.01, 0.02]}]}
+    tables = [b for b in study_blocks(Study(sweep=sweep), {"k": "K"}, meta, plant.performance)
+              if hasattr(b, "rows")]
+    designs, bump = tables
+    assert designs.header[-1] == "checks that hold"
+    assert [row[-2:] for row in designs.rows] == [
+        ["1.9 (h2)", "3 of 3"], ["1.9 (h2)", "2 of 3 (fails: certificate.stable)"]]
+    assert bump.caption == "Input 'bump' at the sweep's points" and len(bump.rows) == 2
+
+
+def test_a_stored_study_keeps_its_points_in_the_sweeps_order():
+    """The store sorts mapping keys; the study read back lists λ̄ = 32 before 128."""
+    from suspctl import serial
+    from suspctl.artifacts.study import Study
+
+    values = [32, 64, 128, 144]
+    sweep = {"grid": "product", "parameters": [{"name": "lbar", "values": values}],
+             "points": {f"lbar={v}": {"values": {"lbar": v}} for v in values}}
+    stored = serial.from_bytes(serial.to_bytes(Study(sweep=sweep).to_tree()))
+    assert list(stored["sweep"]["points"]) == ["lbar=128", "lbar=144", "lbar=32", "lbar=64"]
+    assert list(Study.from_tree(stored).sweep["points"]) == [f"lbar={v}" for v in values]

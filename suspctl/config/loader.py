@@ -257,7 +257,8 @@ def load_experiment(path: str | Path, overrides: list[str] | None = None) -> Exp
 # -- the experiments of a sweep's points --------------------------------------------------
 # The experiment with the point's values set (as --set sets them), without what belongs to
 # the sweep as a whole (the sweep itself, the Monte Carlo samples, the published values,
-# the claims and the report's plots, which read the whole sweep's metrics). Two sweeps whose
+# the claims and the report's plots, which read the whole sweep's metrics), and with only the
+# controllers the sweep names when it names some. Two sweeps whose
 # points agree on everything else share those points' designs, runs and evaluations.
 
 _WHOLE = ("sweep", "monte_carlo", "published", "claims", "report")
@@ -268,6 +269,9 @@ def point_experiment(experiment: Experiment, point: Point, file: str | None) -> 
     """The point's experiment; :class:`ExperimentError` naming the sweep parameter whose
     value the experiment refuses, and why."""
     data = copy.deepcopy({k: v for k, v in experiment.data().items() if k not in _WHOLE})
+    if experiment.sweep.controllers is not None:
+        data["controllers"] = {c: spec for c, spec in data["controllers"].items()
+                               if c in experiment.sweep.controllers}
     for key, value in point.overrides.items():
         try:
             tree.put(data, key, value)
@@ -285,7 +289,7 @@ def point_experiment(experiment: Experiment, point: Point, file: str | None) -> 
 
 
 def _parameter_key(experiment: Experiment, key: str) -> str:
-    i = next(i for i, p in enumerate(experiment.sweep.parameters) if p.key == key)
+    i = next(i for i, p in enumerate(experiment.sweep.parameters) if key in p.keys)
     return f"sweep.parameters.{i}.key"
 
 

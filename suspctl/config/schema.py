@@ -82,6 +82,8 @@ class EvaluationSpec(Section):
 
 
 Controllers = Annotated[list[Name], Field(min_length=1)]
+Component = Annotated[str, Field(pattern=r"^[A-Za-z0-9_]+$", max_length=64)]
+"""What may stand in one component of a metrics path (a name, a swept value)."""
 
 
 class PlotSeries(Section):
@@ -89,7 +91,8 @@ class PlotSeries(Section):
     paired in order. A path is a dotted path into metrics.json, as in ``published:``; it
     resolves to a number or an array (nested lists, read in order), and a ``*`` component
     stands for every index of the list there (``…over_load_range.gain.*.0.2``: entry 3 of
-    the gain at each load). Values that are None (a design's missing γ) are skipped."""
+    the gain at each load) or every key of the mapping (``sweep.points.*.values.h``: each
+    point's h). Values that are None (a design's missing γ) are skipped."""
 
     label: str | None = None
     """Legend entry; ``{label}`` in it is replaced by the controller's label (with
@@ -105,9 +108,9 @@ class PlotSeries(Section):
     per_controller: Controllers | None = None
     """One line per controller, ``{c}`` in x and y replaced by its name: ‖T1‖2 against λ
     for each λ̄. A controller whose design is infeasible and lacks the path is skipped."""
-    per_key: Controllers | None = None
+    per_key: list[Component] | None = Field(default=None, min_length=1)
     """One line per key, ``{k}`` in x, y and label replaced by it: a design's response
-    from each wheel input w1…w4 (Fig. 7.8)."""
+    from each wheel input w1…w4 (Fig. 7.8), a sweep point's curve (``lbar={k}``)."""
 
     @field_validator("x", "y")
     @classmethod
@@ -288,6 +291,24 @@ class Experiment(Section):
                     raise ValueError(f"monte_carlo.parameters.{err['loc'][0]}: a sample "
                                      f"draws {sample[err['loc'][0]]:g}: {err['msg']} (make "
                                      "the distribution truncated)") from None
+        return self
+
+    @model_validator(mode="after")
+    def _sweep_controllers(self) -> "Experiment":
+        sweep = self.sweep
+        if sweep is None or sweep.controllers is None:
+            return self
+        missing = sorted(set(sweep.controllers) - set(self.controllers))
+        if missing:
+            raise ValueError(f"sweep.controllers: no controller {missing[0]!r}")
+        for i, p in enumerate(sweep.parameters):
+            for key in p.keys:
+                parts = key.split(".")
+                if parts[0] == "controllers" and len(parts) > 1 \
+                        and parts[1] not in sweep.controllers:
+                    raise ValueError(f"sweep.parameters.{i}.key: {key} sets controller "
+                                     f"{parts[1]!r}, which sweep.controllers leaves out of "
+                                     "the points")
         return self
 
     @model_validator(mode="after")

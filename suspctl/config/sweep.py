@@ -51,9 +51,10 @@ Value = float | int | str | bool
 class SweepParameter(Section):
     """One swept key: its values (a list, or a range), and how tables and figures name it."""
 
-    key: str = Field(min_length=1)
+    key: str | list[str] = Field(min_length=1)
     """A dotted path into the experiment, as ``--set`` takes it
-    (``controllers.sd.actuator.0.period``)."""
+    (``controllers.sd.actuator.0.period``), or several, each set to the value (the load
+    range λ̄ of both designs Table 2.3 compares)."""
     name: Name
     """Short name: the column of the tables and the start of the point names (``h``)."""
     label: str = ""
@@ -69,9 +70,16 @@ class SweepParameter(Section):
             raise ValueError("give values or range (one of them)")
         if len(set(map(repr, self.taken()))) != len(self.taken()):
             raise ValueError("a value is given twice")
-        if any(not part for part in self.key.split(".")):
+        if any(not part for key in self.keys for part in key.split(".")):
             raise ValueError("key must be a dotted path (a.b.c)")
+        if len(set(self.keys)) != len(self.keys):
+            raise ValueError("a key is given twice")
         return self
+
+    @property
+    def keys(self) -> list[str]:
+        """The paths the values are set at."""
+        return [self.key] if isinstance(self.key, str) else list(self.key)
 
     def taken(self) -> list[Value]:
         """The values, in order."""
@@ -104,11 +112,15 @@ class SweepSpec(Section):
     grid: Literal["product", "zip"] = "product"
     """product: every combination of the values; zip: the i-th value of each parameter
     together (all must have as many values)."""
+    controllers: list[Name] | None = Field(default=None, min_length=1)
+    """The controllers every point designs, runs and evaluates (None: all of the
+    experiment's): the designs the swept keys change, without repeating at every point
+    the ones they leave as they are."""
 
     @model_validator(mode="after")
     def _consistent(self) -> "SweepSpec":
         names = [p.name for p in self.parameters]
-        keys = [p.key for p in self.parameters]
+        keys = [k for p in self.parameters for k in p.keys]
         for what, items in (("name", names), ("key", keys)):
             repeated = sorted({x for x in items if items.count(x) > 1})
             if repeated:
@@ -135,5 +147,5 @@ class SweepSpec(Section):
         for combo in combos:
             values = {p.name: v for p, v in zip(self.parameters, combo)}
             out.append(Point(",".join(f"{n}={token(v)}" for n, v in values.items()), values,
-                             {p.key: v for p, v in zip(self.parameters, combo)}))
+                             {k: v for p, v in zip(self.parameters, combo) for k in p.keys}))
         return out

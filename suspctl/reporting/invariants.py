@@ -3,9 +3,10 @@ satisfy whatever its numbers. Golden metrics only say that a number did not move
 rules say that what the report claims is so. Over each report's metrics.json:
 
 1. ``json``: the file is strict JSON (RFC 8259: no NaN or Infinity) holding an object.
-2. ``lmi``: every design that comes with a guarantee (status ``optimal`` or ``certified``)
-   and was solved as LMIs has ``lmi.holds``: each inequality, re-evaluated with numpy in
-   the original coordinates at the solution, holds.
+2. ``lmi``: every design (the experiment's and each sweep point's) that comes with a
+   guarantee (status ``optimal`` or ``certified``) and was solved as LMIs has
+   ``lmi.holds``: each inequality, re-evaluated with numpy in the original coordinates at
+   the solution, holds.
 3. ``certificate``: for those designs, every ``stable`` and every
    ``achieved_within_gamma`` of the certificate and of the design's own checks is true:
    the loop is stable and the achieved norm is within γ, as designed and through the
@@ -75,18 +76,34 @@ def report_files(path: Path) -> list[Path]:
     return found
 
 
-def _certificate_flags(name: str, controller: dict, variants: set[str]) -> list[Violation]:
-    out = []
+def guarantee_flags(controller: dict, variants: set[str]) -> list[tuple[str, Any]]:
+    """(path, value) of what a guaranteed design's checks must find true: ``lmi.holds`` of
+    a design solved as LMIs, and every ``stable`` and ``achieved_within_gamma`` outside the
+    experiment's ``variants``."""
+    flags = [("lmi.holds", controller["lmi"].get("holds"))] if "lmi" in controller else []
     for path, value in tree.leaves(controller):
         parts = path.split(".")
-        if parts[-1] not in ("stable", "achieved_within_gamma") or variants & set(parts):
+        if parts[-1] in ("stable", "achieved_within_gamma") and not variants & set(parts):
+            flags.append((path, value))
+    return flags
+
+
+def _certificate_flags(where: str, controller: dict, variants: set[str]) -> list[Violation]:
+    out = []
+    for path, value in guarantee_flags(controller, variants):
+        if value is True:
             continue
-        if value is not True:
-            out.append((f"controllers.{name}.{path}", f"is {value!r}"))
-    return [Violation("", "certificate", p, d) for p, d in out]
+        if path == "lmi.holds":
+            bad = {k: v for k, v in (controller["lmi"].get("margins") or {}).items()
+                   if v >= 0}
+            out.append(Violation("", "lmi", f"{where}.{path}",
+                                 f"is {value!r} (λmax ≥ 0: {bad})"))
+        else:
+            out.append(Violation("", "certificate", f"{where}.{path}", f"is {value!r}"))
+    return out
 
 
-def _cross_checks(name: str, controller: dict) -> list[Violation]:
+def _cross_checks(where: str, controller: dict) -> list[Violation]:
     out = []
     for path, value in tree.leaves(controller):
         if not path.endswith("rel_diff"):
@@ -95,7 +112,7 @@ def _cross_checks(name: str, controller: dict) -> list[Violation]:
         siblings = tree.get(controller, parent) if parent else controller
         ceiling = QUADRATURE_CEILING if "gramian" in siblings else CROSS_CHECK_CEILING
         if not (isinstance(value, (int, float)) and value <= ceiling):
-            out.append(Violation("", "cross-check", f"controllers.{name}.{path}",
+            out.append(Violation("", "cross-check", f"{where}.{path}",
                                  f"{value!r} above the ceiling {ceiling:g}"))
     return out
 
@@ -123,22 +140,30 @@ def _published(rows: list) -> list[Violation]:
     return out
 
 
+def designs(metrics: dict) -> list[tuple[str, dict]]:
+    """(metrics path, controller entry) of every design of a metrics tree: the
+    experiment's and each sweep point's."""
+    out = [(f"controllers.{n}", c) for n, c in metrics.get("controllers", {}).items()]
+    for p, point in (metrics.get("sweep") or {}).get("points", {}).items():
+        out += [(f"sweep.points.{p}.controllers.{n}", c)
+                for n, c in point["controllers"].items()]
+    return out
+
+
+def variants_of(controllers) -> set[str]:
+    """The vehicle variants the controllers' certificates were evaluated on."""
+    return {v for c in controllers for v in (c.get("certificate", {}).get("variants") or {})}
+
+
 def check_metrics(metrics: dict) -> list[Violation]:
     """Rules 2–5 on one metrics tree (rule 1 is :func:`check_file`'s)."""
-    controllers = metrics.get("controllers", {})
-    variants = {v for c in controllers.values()
-                for v in (c.get("certificate", {}).get("variants") or {})}
+    found = designs(metrics)
+    variants = variants_of(c for _, c in found)
     out = []
-    for name, c in controllers.items():
-        if c.get("status") not in GUARANTEED:
-            out += _cross_checks(name, c)
-            continue
-        if "lmi" in c and c["lmi"].get("holds") is not True:
-            bad = {k: v for k, v in (c["lmi"].get("margins") or {}).items() if v >= 0}
-            out.append(Violation("", "lmi", f"controllers.{name}.lmi.holds",
-                                 f"is {c['lmi'].get('holds')!r} (λmax ≥ 0: {bad})"))
-        out += _certificate_flags(name, c, variants)
-        out += _cross_checks(name, c)
+    for where, c in found:
+        if c.get("status") in GUARANTEED:
+            out += _certificate_flags(where, c, variants)
+        out += _cross_checks(where, c)
     out += _published(metrics.get("comparisons", []))
     return out
 

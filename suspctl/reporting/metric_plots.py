@@ -2,11 +2,13 @@
 a figure draws, read from metrics.json by the dotted paths of ``published:`` entries
 (:mod:`suspctl.tree`), and the caption: the spec's own words, the book's markers and
 what is not drawn. A path that does not resolve is an :class:`ExperimentError` naming the plot's key;
-a value that is None (an infeasible design's γ) is skipped, and so is a controller whose
-design is infeasible and lacks the path (its checks were never run)."""
+a value that is None (an infeasible design's γ) is skipped, and so is a controller (or a
+key whose paths read a sweep point's design) whose design is infeasible and lacks the path
+(its checks were never run)."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from numbers import Real
 
@@ -85,6 +87,23 @@ def _controller_leaves(metrics: dict, s: PlotSeries, c: str,
         return controller["status"]
 
 
+_DESIGN = re.compile(r"^(.*?controllers\.[^.]+)\.")
+
+
+def _unusable(metrics: dict, *paths: str) -> str | None:
+    """The status of the design a path reads (a sweep point's, ``sweep.points.p.controllers.c``)
+    when that design is infeasible or failed, else None."""
+    for path in paths:
+        m = _DESIGN.match(path)
+        try:
+            status = m and tree.get(metrics, m[1])["status"]
+        except (tree.PathError, KeyError, TypeError):
+            continue
+        if status and not Status(status).usable:
+            return status
+    return None
+
+
 def _leaves_of(metrics: dict, s: PlotSeries, key: str, c: str | None = None,
                k: str | None = None) -> tuple[Leaves, Leaves]:
     """(x, y) leaves of the series, ``{c}`` replaced by controller c and ``{k}`` by the
@@ -143,11 +162,19 @@ def _series(metrics: dict, s: PlotSeries, key: str) -> tuple[list[tuple[str, lis
                 skipped.append(f"{c} ({got if isinstance(got, str) else 'no value'})")
     elif s.per_key:
         for k in s.per_key:
-            points = _pairs(*_leaves_of(metrics, s, key, k=k), key)
+            label = (s.label or "{k}").replace("{k}", k)
+            try:
+                points = _pairs(*_leaves_of(metrics, s, key, k=k), key)
+            except ExperimentError:
+                status = _unusable(metrics, s.x.replace("{k}", k), s.y.replace("{k}", k))
+                if status is None:
+                    raise
+                skipped.append(f"{label} ({status})")
+                continue
             if points:
-                lines.append(((s.label or "{k}").replace("{k}", k), points))
+                lines.append((label, points))
             else:
-                skipped.append(f"{k} (no value)")
+                skipped.append(f"{label} (no value)")
     else:
         points = _pairs(*_leaves_of(metrics, s, key), key)
         if points:

@@ -11,24 +11,42 @@ import re
 import numpy as np
 
 from suspctl.artifacts.study import Study
-from suspctl.reporting.figures import _LINE_STYLES, _STYLE, _png, plt
+from suspctl.reporting.figures import _LINE_STYLES, _MARKERS, _STYLE, _png, plt
 from suspctl.vehicles.signals import Signal
 
 Figure = tuple[str, bytes, str]
 LOG_ABOVE = 20.0
 """γ is drawn on a logarithmic axis when its largest value exceeds its smallest this many times."""
 
+NORMS = {"hinf": ("H∞ norm", "hinf: the H∞ norm by SLICOT"),
+         "h2": ("H2 norm", "h2: the H2 norm from the Gramian"),
+         "band": ("band H∞ norm", "band: the H∞ norm over the design band")}
+"""The norms a design's γ bounds (its certificate's gamma_norm): legend and caption text."""
+
 _POINT_GAMMA = re.compile(r"^sweep\.points\.(?P<point>[^.]+)\.controllers\.(?P<c>[^.]+)\.gamma$")
 
 
 def _series(sweep: dict, c: str, get) -> tuple[np.ndarray, np.ndarray]:
-    """(x, y) over the points of a one-parameter sweep where ``get`` of the controller's
-    point result is a number."""
+    """(x, y) over the points of a one-parameter sweep where ``get(point, c)`` is a
+    number."""
     name = sweep["parameters"][0]["name"]
-    xy = [(p["values"][name], get(p["controllers"][c])) for p in sweep["points"].values()
+    xy = [(p["values"][name], get(p, c)) for p in sweep["points"].values()
           if c in p["controllers"]]
     xy = [(x, y) for x, y in xy if y is not None]
     return (np.array([x for x, _ in xy], float), np.array([y for _, y in xy], float))
+
+
+def _norm(controller: dict) -> str | None:
+    """The norm the design's γ bounds (hinf, h2, band), None without a guarantee."""
+    norm = controller["certificate"].get("gamma_norm")
+    return None if norm is None else norm.split(",")[0]
+
+
+def _log_if_wide(ax, axis: str, values) -> None:
+    """A logarithmic axis when the values are positive and span more than LOG_ABOVE."""
+    v = np.asarray(values, float)
+    if v.size and v.min() > 0 and v.max() / v.min() > LOG_ABOVE:
+        (ax.set_xscale if axis == "x" else ax.set_yscale)("log")
 
 
 def _gain_unit(signal: Signal) -> str:
@@ -36,8 +54,8 @@ def _gain_unit(signal: Signal) -> str:
     return f"{signal.unit} per m/s"
 
 
-def _run_value(result: dict, run: str, signal: str, metric: str):
-    return result["runs"].get(run, {}).get(signal, {}).get(metric)
+def _run_value(point: dict, c: str, run: str, signal: str, metric: str):
+    return point["runs"][c].get(run, {}).get(signal, {}).get(metric)
 
 
 def sweep_figures(study: Study, published: list, labels: dict[str, str],
@@ -59,17 +77,22 @@ def _one_parameter(sweep, published, labels, meta, perf) -> list[Figure]:
                                      for c in pt["controllers"]))
     out = []
     with plt.rc_context(_STYLE):
-        fig, ax = plt.subplots(figsize=(7, 3.6))
-        drawn = False
+        fig, ax = plt.subplots(figsize=(8.5, 3.6))
+        drawn, norms = False, set()
         for i, c in enumerate(controllers):
-            x, y = _series(sweep, c, lambda r: r["gamma"])
+            x, y = _series(sweep, c, lambda p, c: p["controllers"][c]["gamma"])
             if x.size:
                 drawn = True
                 ax.plot(x, y, color=f"C{i % 10}", marker="o", ms=3,
                         label=f"γ guaranteed, {labels.get(c, c)}")
-                xa, ya = _series(sweep, c, lambda r: r["achieved_hinf"])
+                found = {_norm(pt["controllers"][c]) for pt in sweep["points"].values()
+                         if c in pt["controllers"]} - {None}
+                norms |= found
+                name = NORMS[found.pop()][0] if len(found) == 1 else "norm γ bounds"
+                xa, ya = _series(sweep, c, lambda p, c: p["controllers"][c]["certificate"]
+                                 .get("achieved_for_gamma"))
                 ax.plot(xa, ya, color=f"C{i % 10}", ls="--", marker="x", ms=3,
-                        label=f"achieved H∞ norm, {labels.get(c, c)}")
+                        label=f"achieved {name}, {labels.get(c, c)}")
         book = []
         for row in published:
             m = _POINT_GAMMA.match(row.quantity)
@@ -81,39 +104,44 @@ def _one_parameter(sweep, published, labels, meta, perf) -> list[Figure]:
                        label="published")
         if drawn:
             ax.set_xlabel(x_label)
-            ax.set_ylabel(f"gain of w → {meta[perf].label} ({_gain_unit(meta[perf])})")
-            drawn_y = np.concatenate([line.get_ydata() for line in ax.get_lines()])
-            if drawn_y.min() > 0 and drawn_y.max() / drawn_y.min() > LOG_ABOVE:
-                ax.set_yscale("log")
+            _log_if_wide(ax, "x", [v for v in p["values"] if isinstance(v, (int, float))])
+            unit = (_gain_unit(meta[perf]) if norms <= {"hinf", "band"}
+                    else meta[perf].unit if norms == {"h2"} else "–")
+            ax.set_ylabel(f"γ and achieved, w → {meta[perf].label} ({unit})")
+            _log_if_wide(ax, "y", np.concatenate([line.get_ydata()
+                                                  for line in ax.get_lines()]))
             ax.set_title(f"γ against the {p['label']}")
-            ax.legend(loc="best")
+            ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
             out.append(("figures/sweep_gamma.png", _png(fig),
-                        f"The design's guaranteed γ and the achieved H∞ norm of w → "
-                        f"{meta[perf].label} of the linear closed loop without its actuators "
-                        f"(SLICOT, independent of the LMI) at each "
-                        f"{p['label']}; points where a design is infeasible are missing; "
-                        "the book's values as diamonds."))
+                        f"The design's guaranteed γ and the achieved value of the norm it "
+                        f"bounds ({', '.join(NORMS[n][1] for n in sorted(norms))}) of w → "
+                        f"{meta[perf].label}, computed for the linear closed loop "
+                        f"independently of the LMI, at each {p['label']}; points where a "
+                        "design is infeasible are missing; the book's values as diamonds."))
         else:
             plt.close(fig)
         runs = list(dict.fromkeys(r for pt in sweep["points"].values()
-                                  for res in pt["controllers"].values() for r in res["runs"]))
+                                  for by_run in pt["runs"].values() for r in by_run))
         limited = [n for n, s in meta.items() if s.limit is not None]
         for run in runs:
-            fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 5.4), sharex=True)
+            fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 5.4), sharex=True)
             for i, c in enumerate(controllers):
-                x, y = _series(sweep, c, lambda r: _run_value(r, run, perf, "rms"))
+                x, y = _series(sweep, c, lambda p, c: _run_value(p, c, run, perf, "rms"))
                 top.plot(x, y, color=f"C{i % 10}", marker="o", ms=3, label=labels.get(c, c))
                 for j, s in enumerate(limited):
-                    x, y = _series(sweep, c, lambda r: _run_value(r, run, s, "peak_ratio"))
-                    bottom.plot(x, y, color=f"C{i % 10}", ls=_LINE_STYLES[j % 4], ms=3,
+                    x, y = _series(sweep, c,
+                                   lambda p, c: _run_value(p, c, run, s, "peak_ratio"))
+                    bottom.plot(x, y, color=f"C{i % 10}", ls=_LINE_STYLES[j % 4],
+                                marker=_MARKERS[(j + j // 4) % 4], ms=3,
                                 label=f"{meta[s].label}, {labels.get(c, c)}")
             top.set_ylabel(f"RMS {meta[perf].label} ({meta[perf].unit})")
             top.set_title(f"Input '{run}' against the {p['label']}")
-            top.legend(loc="best")
+            top.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
             bottom.axhline(1.0, color="k", ls="--", lw=0.8)
             bottom.set_ylabel("peak / limit (–)")
             bottom.set_xlabel(x_label)
-            bottom.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+            _log_if_wide(bottom, "x", [v for v in p["values"] if isinstance(v, (int, float))])
+            bottom.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
             name = run.replace("@", "_at_")
             out.append((f"figures/sweep_{name}.png", _png(fig),
                         f"Input '{run}' at each {p['label']}: the RMS of {meta[perf].label} "

@@ -13,7 +13,7 @@ import numpy as np
 
 from suspctl import tree
 from suspctl.artifacts.evaluation import Evaluation
-from suspctl.artifacts.study import SampleBatch, Study
+from suspctl.artifacts.study import SampleBatch, Study, achieved
 
 QUANTILES = {"q05": 0.05, "q25": 0.25, "median": 0.5, "q75": 0.75, "q95": 0.95}
 
@@ -46,34 +46,32 @@ def csv_text(rows: list[dict]) -> str:
     return out.getvalue()
 
 
-def _point(evaluation: Evaluation) -> dict:
-    """A point's result per controller: status, γ, the achieved norm, its runs' metrics."""
+def _point(evaluation: Evaluation, values: dict) -> dict:
+    """A point's part of metrics.json, laid out as an experiment's: the swept values, every
+    controller's design and certificate (as under ``controllers``) and its runs' metrics."""
     m = evaluation.metrics()
-    out = {}
-    for c, result in m["controllers"].items():
-        cert = result["certificate"]
-        out[c] = {"status": result["status"], "gamma": result["gamma"],
-                  "achieved_hinf": (cert.get("hinf") or {}).get("slicot"),
-                  "stable": cert.get("stable"), "runs": m["runs"].get(c, {})}
-    return out
+    return {"values": values, "controllers": m["controllers"],
+            "runs": {c: m["runs"].get(c, {}) for c in m["controllers"]}}
 
 
 def _sweep(spec, points: dict[str, Evaluation]) -> tuple[dict, list[dict]]:
     by_name = {p.name: p for p in spec.points()}
     tree_points, rows = {}, []
     for name, evaluation in points.items():
-        controllers = _point(evaluation)
-        tree_points[name] = {"values": by_name[name].values, "controllers": controllers}
-        for c, r in controllers.items():
+        point = tree_points[name] = _point(evaluation, by_name[name].values)
+        for c, r in point["controllers"].items():
             rows.append({"point": name, **by_name[name].values, "controller": c,
                          "status": r["status"], "gamma": r["gamma"],
-                         "achieved_hinf": r["achieved_hinf"], "stable": r["stable"],
-                         **numbers(r["runs"], "")})
+                         "achieved": achieved(r),
+                         "stable": r["certificate"].get("stable"),
+                         **numbers(point["runs"][c], ""),
+                         **numbers(r["certificate"], "certificate")})
     summary: dict[str, dict] = {}
     for c in dict.fromkeys(row["controller"] for row in rows):
         mine = [row for row in rows if row["controller"] == c]
         columns = dict.fromkeys(k for row in mine for k in row
                                 if k not in ("point", "controller", "status", "stable")
+                                and not k.startswith("certificate.")
                                 and k not in by_name[mine[0]["point"]].values)
         summary[c] = {k: spread([row.get(k) for row in mine]) for k in columns}
     parameters = [{"name": p.name, "key": p.key, "label": p.label or p.name, "unit": p.unit,
