@@ -10,12 +10,14 @@ description: >
   the peak of each per unit road energy) and closed-loop poles in the strip
   −38 < Re s < −2 over the whole range of ms: the load-dependent gain
   K(ms) = (Σ αi K̄i)(Σ αi P̄i)⁻¹ of (2.104)–(2.106), from a Lyapunov matrix affine in α
-  with the slack relaxation (2.88)–(2.102) (ld_*), and one gain from a common Lyapunov
-  matrix (cg_*, after Chen et al.). controllers.<name>.gamma is the guaranteed γ1 of
+  with the slack relaxation (2.88)–(2.102) (ld), and one gain from a common Lyapunov
+  matrix (cg, after Chen et al.). Both are written at λ̄ = 64 and swept over the five λ̄
+  (the sweep's points lbar=32 … lbar=144, each the two designs with their certificates
+  and runs); sweep.points.lbar=<λ̄>.controllers.<name>.gamma is the guaranteed γ1 of
   Table 2.3. Each design re-checks its LMIs in original coordinates and then,
   independently, the closed loop with K(ms) at nine loads on [−λ̄, λ̄]
-  (controllers.<name>.lmi.over_load_range: ‖T1‖2, ‖Tl‖G/limit, poles). At λ̄ = 144 the
-  constant-gain design is infeasible, as in the book: cg_144 has status infeasible and no
+  (lmi.over_load_range: ‖T1‖2, ‖Tl‖G/limit, poles). At λ̄ = 144 the constant-gain
+  design is infeasible, as in the book: it has status infeasible at point lbar=144 and no
   published row (the book's "Infeasible" is not a number). The road velocity w = żr is
   white noise: Bw is multiplied by 2π·n0·√(G0·V) = 0.0779 (G0 = 512e−6 m³,
   n0 = 0.1 m⁻¹, V = 30 m/s; the designs' disturbance_scale). The text does not state
@@ -55,23 +57,11 @@ limits:
   force_max: 1000
 controllers:
   passive: {type: passive, label: Passive}
-  ld_32: {<<: &sect_2_2 {road_roughness: 512.0e-6, speed: 30.0,
-                           pole_region: {kind: strip, left: -38.0, right: -2.0}},
-          type: load_dependent_h2, label: "Load-dependent, λ̄ = 32", load_range: 32}
-  ld_64: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 64", load_range: 64}
-  ld_96: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 96", load_range: 96}
-  ld_128: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 128", load_range: 128}
-  ld_144: {<<: *sect_2_2, type: load_dependent_h2, label: "Load-dependent, λ̄ = 144", load_range: 144}
-  cg_32: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 32", load_range: 32,
-          allow_infeasible: true}
-  cg_64: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 64", load_range: 64,
-          allow_infeasible: true}
-  cg_96: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 96", load_range: 96,
-          allow_infeasible: true}
-  cg_128: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 128", load_range: 128,
-          allow_infeasible: true}
-  cg_144: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain, λ̄ = 144", load_range: 144,
-          allow_infeasible: true}
+  ld: {<<: &sect_2_2 {road_roughness: 512.0e-6, speed: 30.0,
+                        pole_region: {kind: strip, left: -38.0, right: -2.0}},
+       type: load_dependent_h2, label: "Load-dependent", load_range: 64}
+  cg: {<<: *sect_2_2, type: constant_gain_h2, label: "Constant gain", load_range: 64,
+       allow_infeasible: true}
   book_64:
     <<: *sect_2_2
     type: load_dependent_h2
@@ -90,8 +80,16 @@ controllers:
       K_bar:
         - [51.2114, -1.5133, -160.3566, -393.0366]
         - [58.1277, -0.6991, -243.2434, -263.5746]
+sweep:
+  controllers: [ld, cg]
+  parameters:
+    - key: [controllers.ld.load_range, controllers.cg.load_range]
+      name: lbar
+      label: load range λ̄
+      unit: kg
+      values: [32, 64, 96, 128, 144]
 report:
-  figure_controllers: [passive, ld_32, ld_64, cg_32, cg_64]
+  figure_controllers: [passive, ld, cg]
   plots:
     - name: h2_vs_load
       title: "‖T1‖2 of w → z̈s versus the load λ"
@@ -103,12 +101,14 @@ report:
       x_label: "load λ (kg), ms = 320 + λ"
       y_label: "‖T1‖2 (m/s²)"
       series:
-        - per_controller: [ld_32, ld_64, ld_96, ld_128, ld_144]
-          x: controllers.{c}.lmi.over_load_range.load
-          y: controllers.{c}.lmi.over_load_range.h2
-        - per_controller: [cg_32, cg_64, cg_96, cg_128, cg_144]
-          x: controllers.{c}.lmi.over_load_range.load
-          y: controllers.{c}.lmi.over_load_range.h2
+        - label: "Load-dependent, λ̄ = {k} kg"
+          per_key: &loads ["32", "64", "96", "128", "144"]
+          x: sweep.points.lbar={k}.controllers.ld.lmi.over_load_range.load
+          y: sweep.points.lbar={k}.controllers.ld.lmi.over_load_range.h2
+        - label: "Constant gain, λ̄ = {k} kg"
+          per_key: *loads
+          x: sweep.points.lbar={k}.controllers.cg.lmi.over_load_range.load
+          y: sweep.points.lbar={k}.controllers.cg.lmi.over_load_range.h2
     - name: peak_ratios_vs_load
       title: "‖Tl‖G / limit versus the load λ (λ̄ = 64)"
       caption: >
@@ -121,15 +121,15 @@ report:
       y_lines: [1]
       series:
         - label: "{label}: stroke"
-          per_controller: [ld_64, cg_64]
+          per_controller: [ld, cg]
           x: controllers.{c}.lmi.over_load_range.load
           y: controllers.{c}.lmi.over_load_range.peak_ratio.stroke
         - label: "{label}: tire deflection"
-          per_controller: [ld_64, cg_64]
+          per_controller: [ld, cg]
           x: controllers.{c}.lmi.over_load_range.load
           y: controllers.{c}.lmi.over_load_range.peak_ratio.tire_deflection
         - label: "{label}: force"
-          per_controller: [ld_64, cg_64]
+          per_controller: [ld, cg]
           x: controllers.{c}.lmi.over_load_range.load
           y: controllers.{c}.lmi.over_load_range.peak_ratio.force
     - name: gain_1
@@ -141,7 +141,7 @@ report:
       x_label: "load λ (kg), ms = 320 + λ"
       y_label: "K1 (N/m)"
       series:
-        - per_controller: &gain_controllers [ld_64, cg_64, book_64]
+        - per_controller: &gain_controllers [ld, cg, book_64]
           x: controllers.{c}.lmi.over_load_range.load
           y: controllers.{c}.lmi.over_load_range.gain.*.0.0
     - name: gain_2
@@ -182,10 +182,10 @@ report:
       y_label: "Im s (rad/s)"
       x_lines: [-38, -2]
       series:
-        - per_controller: [ld_64]
+        - per_controller: [ld]
           x: controllers.{c}.lmi.over_load_range.poles_real
           y: controllers.{c}.lmi.over_load_range.poles_imag
-        - per_controller: [cg_64]
+        - per_controller: [cg]
           x: controllers.{c}.lmi.over_load_range.poles_real
           y: controllers.{c}.lmi.over_load_range.poles_imag
 variants:
@@ -200,47 +200,47 @@ evaluation:
   band_hz: [4, 8]
   derived:
     - name: iso_rms_over_h2
-      numerator: runs.ld_64.iso.body_acc.rms
-      denominator: controllers.ld_64.lmi.over_load_range.h2.4
+      numerator: runs.ld.iso.body_acc.rms
+      denominator: controllers.ld.lmi.over_load_range.h2.4
       note: "RMS of z̈s on the ISO road / ‖T1‖2 at λ = 0 under the design's white noise: 1/√2 = 0.7071 expected"
 published:
-  - quantity: controllers.ld_32.gamma
+  - quantity: sweep.points.lbar=32.controllers.ld.gamma
     value: 2.2608
     source: "Table 2.3, load-dependent (λ̄ = 32 kg)"
     rtol: 0.01
-  - quantity: controllers.ld_64.gamma
+  - quantity: sweep.points.lbar=64.controllers.ld.gamma
     value: 2.7256
     source: "Table 2.3, load-dependent (λ̄ = 64 kg)"
     rtol: 0.01
     note: "γ1* of Sect. 2.2.3"
-  - quantity: controllers.ld_96.gamma
+  - quantity: sweep.points.lbar=96.controllers.ld.gamma
     value: 3.4386
     source: "Table 2.3, load-dependent (λ̄ = 96 kg)"
     rtol: 0.01
-  - quantity: controllers.ld_128.gamma
+  - quantity: sweep.points.lbar=128.controllers.ld.gamma
     value: 4.5863
     source: "Table 2.3, load-dependent (λ̄ = 128 kg)"
     rtol: 0.01
-  - quantity: controllers.ld_144.gamma
+  - quantity: sweep.points.lbar=144.controllers.ld.gamma
     value: 5.4659
     source: "Table 2.3, load-dependent (λ̄ = 144 kg)"
     rtol: 0.01
-  - quantity: controllers.cg_32.gamma
+  - quantity: sweep.points.lbar=32.controllers.cg.gamma
     value: 2.5739
     source: "Table 2.3, Chen et al. (λ̄ = 32 kg)"
     rtol: 0.01
     note: "our common-Lyapunov design is less conservative than the published one"
-  - quantity: controllers.cg_64.gamma
+  - quantity: sweep.points.lbar=64.controllers.cg.gamma
     value: 3.2689
     source: "Table 2.3, Chen et al. (λ̄ = 64 kg)"
     rtol: 0.01
     note: "our common-Lyapunov design is less conservative than the published one"
-  - quantity: controllers.cg_96.gamma
+  - quantity: sweep.points.lbar=96.controllers.cg.gamma
     value: 4.2967
     source: "Table 2.3, Chen et al. (λ̄ = 96 kg)"
     rtol: 0.01
     note: "our common-Lyapunov design is less conservative than the published one"
-  - quantity: controllers.cg_128.gamma
+  - quantity: sweep.points.lbar=128.controllers.cg.gamma
     value: 5.9526
     source: "Table 2.3, Chen et al. (λ̄ = 128 kg)"
     rtol: 0.01

@@ -5,9 +5,10 @@ book_section: "6.2"
 description: >
   The Table 6.1 quarter car with zmax = 0.08 m, umax = 1500 N and ρ = 1, controlled by
   u(t) = K x(t_k) through a zero-order hold of period h. Theorem 6.8 (6.68)–(6.70) is
-  solved as printed (the bound −P̄Q̄⁻¹P̄ ⪯ Q̄ − 2P̄, i.e. ε = 1) for the five periods of
-  Table 6.2 and, at h = 10 ms, on the four-vertex polytope ms = 973 ± 100 kg,
-  mu = 114 ± 10 kg (the variants are its vertices). Each design's artifact carries the
+  solved as printed (the bound −P̄Q̄⁻¹P̄ ⪯ Q̄ − 2P̄, i.e. ε = 1) at h = 10 ms (sd), swept
+  over the five periods of Table 6.2 (the sweep's points h = 0.005 … 0.025 s, each its
+  own design, certificate and runs) and, at h = 10 ms, on the four-vertex polytope
+  ms = 973 ± 100 kg, mu = 114 ± 10 kg (the variants are its vertices). Each design's artifact carries the
   true sampled loop: the spectral radius of Φ(h) + Γ(h)K on the nominal plant and the
   vertices, and a lifted L2-gain lower bound, which stays below γ. Our γ lie 0.06–0.35 %
   below the book's, as expected of the LMI toolbox's mincx, which stops within a relative
@@ -20,8 +21,8 @@ description: >
   ε = 1. The continuous gain K_c, run without a sampler, exceeds the force limit on the
   bump; its saturated run shows what the limit does. The LMIs guarantee the constraints
   for ‖w‖₂² ≤ ρ/γ² (0.013 m²/s at γ = 8.6); the bump carries 0.044 m²/s, so its
-  constraint ratios test beyond the guarantee, and sd_h25 (ρ/γ² = 0.002 m²/s) does
-  exceed the force limit on it (sd_h25_saturated clips it).
+  constraint ratios test beyond the guarantee, and the design at h = 25 ms
+  (ρ/γ² = 0.002 m²/s) does exceed the force limit on it (sd_h25_saturated clips it).
 vehicle:
   model: quarter_car
   preset: table_6_1
@@ -30,31 +31,11 @@ limits:
   force_max: 1500
 controllers:
   passive: {type: passive, label: Passive}
-  sd_h5:
+  sd:
     type: sampled_data_hinf
-    label: Sampled-data H∞, h = 5 ms
-    rho: 1.0
-    actuator: [{type: sampled, period: 0.005}]
-  sd_h10:
-    type: sampled_data_hinf
-    label: Sampled-data H∞, h = 10 ms
+    label: "Sampled-data H∞, ε = 1"
     rho: 1.0
     actuator: [{type: sampled, period: 0.01}]
-  sd_h15:
-    type: sampled_data_hinf
-    label: Sampled-data H∞, h = 15 ms
-    rho: 1.0
-    actuator: [{type: sampled, period: 0.015}]
-  sd_h20:
-    type: sampled_data_hinf
-    label: Sampled-data H∞, h = 20 ms
-    rho: 1.0
-    actuator: [{type: sampled, period: 0.02}]
-  sd_h25:
-    type: sampled_data_hinf
-    label: Sampled-data H∞, h = 25 ms
-    rho: 1.0
-    actuator: [{type: sampled, period: 0.025}]
   sd_h25_saturated:
     type: sampled_data_hinf
     label: Sampled-data H∞, h = 25 ms, saturated at umax
@@ -107,8 +88,16 @@ controllers:
     label: Continuous K_c, saturated at umax
     gain: [-89220, -1447, -36650, 1491]
     actuator: [{type: saturated}]
+sweep:
+  controllers: [sd]
+  parameters:
+    - key: controllers.sd.actuator.0.period
+      name: h
+      label: sampling period h
+      unit: s
+      values: [0.005, 0.01, 0.015, 0.02, 0.025]
 report:
-  figure_controllers: [passive, sd_h10, sd_robust, book_robust, k_continuous]
+  figure_controllers: [passive, sd, sd_robust, book_robust, k_continuous]
   plots:
     - name: gamma_vs_period
       title: "γmin versus the sampling period h (Table 6.2)"
@@ -120,9 +109,8 @@ report:
       published: true
       series:
         - label: "Theorem 6.8, ε = 1"
-          controllers: [sd_h5, sd_h10, sd_h15, sd_h20, sd_h25]
-          x: controllers.{c}.design.period
-          y: controllers.{c}.gamma
+          x: sweep.points.*.values.h
+          y: sweep.points.*.controllers.sd.gamma
         - label: "Theorem 6.8, ε searched"
           controllers: [sd_h25_eps]
           x: controllers.{c}.design.period
@@ -137,23 +125,23 @@ inputs:
 simulation:
   dt: 0.001
 published:
-  - quantity: controllers.sd_h5.gamma
+  - quantity: sweep.points.h=0p005.controllers.sd.gamma
     value: 8.3651
     source: "Table 6.2, h = 5 ms"
     rtol: 0.01
-  - quantity: controllers.sd_h10.gamma
+  - quantity: sweep.points.h=0p01.controllers.sd.gamma
     value: 8.6758
     source: "Sect. 6.2.3 and Table 6.2, h = 10 ms"
     rtol: 0.01
-  - quantity: controllers.sd_h15.gamma
+  - quantity: sweep.points.h=0p015.controllers.sd.gamma
     value: 9.7879
     source: "Table 6.2, h = 15 ms"
     rtol: 0.01
-  - quantity: controllers.sd_h20.gamma
+  - quantity: sweep.points.h=0p02.controllers.sd.gamma
     value: 12.4934
     source: "Table 6.2, h = 20 ms"
     rtol: 0.01
-  - quantity: controllers.sd_h25.gamma
+  - quantity: sweep.points.h=0p025.controllers.sd.gamma
     value: 21.6790
     source: "Table 6.2, h = 25 ms"
     rtol: 0.01
@@ -170,22 +158,22 @@ published:
     source: "Sect. 6.2.3: the γ the nominal gain was published with"
     rtol: 0.01
     note: "as printed the gain certifies γ ≈ 225 only; see book_nominal_flipped"
-  - quantity: controllers.sd_h10.gain.0.0
+  - quantity: controllers.sd.gain.0.0
     information: true
     value: 764.6
     source: "Sect. 6.2.3, nominal K, h = 10 ms"
     note: "γ-optimal gains are not unique; entries are compared for information only"
-  - quantity: controllers.sd_h10.gain.0.1
+  - quantity: controllers.sd.gain.0.1
     information: true
     value: 3636.2
     source: "Sect. 6.2.3, nominal K"
     note: "as above"
-  - quantity: controllers.sd_h10.gain.0.2
+  - quantity: controllers.sd.gain.0.2
     information: true
     value: -5329.2
     source: "Sect. 6.2.3, nominal K"
     note: "as above"
-  - quantity: controllers.sd_h10.gain.0.3
+  - quantity: controllers.sd.gain.0.3
     information: true
     value: -543.8
     source: "Sect. 6.2.3, nominal K"

@@ -29,6 +29,7 @@ inputs:
 simulation:
   dt: 0.001
 sweep:
+  controllers: [sd]
   parameters:
     - key: controllers.sd.actuator.0.period
       name: h

@@ -106,7 +106,7 @@ def test_design_check_agrees_with_the_independent_one(ld64):
 
 def test_parameter_dependent_lyapunov_function_is_less_conservative(ld64, cg64):
     assert ld64.gamma < cg64.gamma
-    book, rtol = published("ch2_2_load_dependent", "controllers.ld_64.gamma")
+    book, rtol = published("ch2_2_load_dependent", "sweep.points.lbar=64.controllers.ld.gamma")
     assert ld64.gamma == pytest.approx(book, rel=rtol)
 
 
@@ -152,7 +152,7 @@ def test_book_matrices_meet_the_objectives_but_no_longer_the_lmis():
     np.testing.assert_array_equal(a.law.parameters["K_bar"][0], [BOOK_64["K_bar"][0]])
     assert max(a.lmi.checks["vertex_margins"].values()) > 0  # rounding breaks a vertex LMI
     check = a.lmi.checks["over_load_range"]
-    book, _ = published("ch2_2_load_dependent", "controllers.ld_64.gamma")
+    book, _ = published("ch2_2_load_dependent", "sweep.points.lbar=64.controllers.ld.gamma")
     assert check["h2_max"] < book and check["peaks_within_limits"] and check["all_in_region"]
 
 

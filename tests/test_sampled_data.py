@@ -64,7 +64,8 @@ def test_gamma_grows_with_the_sampling_period(nominal):
 def test_published_gammas_are_reproduced_within_the_solver_tolerance(nominal, robust):
     """Table 6.2 and the uncertain case; the LMI toolbox's mincx stops within ~1e-2."""
     for h, a in nominal.items():
-        book, rtol = published("ch6_2_sampled_data", f"controllers.sd_h{round(h * 1e3)}.gamma")
+        point = f"h={h!r}".replace(".", "p")
+        book, rtol = published("ch6_2_sampled_data", f"sweep.points.{point}.controllers.sd.gamma")
         assert a.gamma == pytest.approx(book, rel=rtol)
     book, rtol = published("ch6_2_sampled_data", "controllers.sd_robust.gamma")
     assert robust.gamma == pytest.approx(book, rel=rtol)

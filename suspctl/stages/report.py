@@ -281,9 +281,9 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
             listed.append((path, caption))
         files.update({name: text.encode() for name, text in evaluation.study.tables.items()})
     doc = experiment_document(e, evaluation, metrics, listed)
-    if evaluation.study is not None:  # before the provenance, which closes the document
-        at = next((i for i, b in enumerate(doc.blocks)
-                   if isinstance(b, Heading) and b.text == "Provenance"), len(doc.blocks))
+    if evaluation.study is not None:  # results: after the metrics, before the settings
+        at = next((i for i, b in enumerate(doc.blocks) if isinstance(b, Heading)
+                   and b.text == "Model, limits and inputs"), len(doc.blocks))
         doc.blocks[at:at] = study_blocks(evaluation.study, labels, meta, perf)
     files["metrics.json"] = metrics_json(metrics).encode()
     back = "../../../index.html" if overrides else "../index.html"  # variants sit deeper
