@@ -240,6 +240,7 @@ def test_the_sweep_tables_count_each_points_checks_and_leave_variants_to_the_csv
               if hasattr(b, "rows")]
     designs, bump = tables
     assert designs.header[-1] == "checks that hold"
+    assert designs.header[0] == "period (s)"
     assert [row[-2:] for row in designs.rows] == [
         ["1.9 (h2)", "3 of 3"], ["1.9 (h2)", "2 of 3 (fails: certificate.stable)"]]
     assert bump.caption == "Input 'bump' at the sweep's points" and len(bump.rows) == 2

@@ -15,3 +15,11 @@ def natural_key(name: str) -> tuple:
 def in_order(mapping: dict) -> list[tuple]:
     """The items of a mapping, keys in natural order."""
     return sorted(mapping.items(), key=lambda kv: natural_key(kv[0]))
+
+
+def as_listed(mapping: dict, listed) -> list[tuple]:
+    """The items of a mapping in the order of ``listed`` (an experiment's controllers),
+    keys it does not list after them in natural order."""
+    rank = {k: i for i, k in enumerate(listed)}
+    return sorted(mapping.items(), key=lambda kv: (rank.get(kv[0], len(rank)),
+                                                   natural_key(kv[0])))

@@ -11,11 +11,12 @@ from suspctl.artifacts.study import Study, achieved
 from suspctl.reporting.content import fmt
 from suspctl.reporting.document import Heading, Paragraph, Table
 from suspctl.reporting.invariants import GUARANTEED, guarantee_flags, variants_of
+from suspctl.reporting.order import as_listed
 from suspctl.vehicles.signals import Signal
 
 
 def _header(p: dict) -> str:
-    return f"{p['name']} ({p['unit']})" if p["unit"] else p["name"]
+    return f"{p['label']} ({p['unit']})" if p["unit"] else p["label"]
 
 
 def _achieved(controller: dict) -> str:
@@ -49,7 +50,8 @@ def study_blocks(study: Study, labels: dict[str, str], meta: dict[str, Signal],
         values = lambda pt: [fmt(pt["values"][p["name"]]) for p in params]  # noqa: E731
         designs = [values(pt) + [labels.get(c, c), res["status"], fmt(res["gamma"]),
                                  _achieved(res), _checks(res, variants)]
-                   for pt in sweep["points"].values() for c, res in pt["controllers"].items()]
+                   for pt in sweep["points"].values()
+                   for c, res in as_listed(pt["controllers"], labels)]
         blocks += [Heading("Sweep"),
                    Paragraph(f"{len(sweep['points'])} points ({sweep['grid']} of "
                              f"{', '.join(p['label'] for p in params)}); every point is the "
@@ -70,7 +72,7 @@ def study_blocks(study: Study, labels: dict[str, str], meta: dict[str, Signal],
         for r in (r for r in runs if "@" not in r):
             rows = []
             for pt in sweep["points"].values():
-                for c, by_run in pt["runs"].items():
+                for c, by_run in as_listed(pt["runs"], labels):
                     got = by_run.get(r, {})
                     rows.append(values(pt) + [labels.get(c, c),
                                               fmt(got.get(perf, {}).get("rms"))]

@@ -12,6 +12,7 @@ import numpy as np
 
 from suspctl.artifacts.study import Study
 from suspctl.reporting.figures import _LINE_STYLES, _MARKERS, _STYLE, _png, plt
+from suspctl.reporting.order import as_listed
 from suspctl.vehicles.signals import Signal
 
 Figure = tuple[str, bytes, str]
@@ -73,8 +74,8 @@ def sweep_figures(study: Study, published: list, labels: dict[str, str],
 def _one_parameter(sweep, published, labels, meta, perf) -> list[Figure]:
     p = sweep["parameters"][0]
     x_label = f"{p['label']} ({p['unit']})" if p["unit"] else p["label"]
-    controllers = list(dict.fromkeys(c for pt in sweep["points"].values()
-                                     for c in pt["controllers"]))
+    controllers = [c for c, _ in as_listed(dict.fromkeys(
+        c for pt in sweep["points"].values() for c in pt["controllers"]), labels)]
     out = []
     with plt.rc_context(_STYLE):
         fig, ax = plt.subplots(figsize=(8.5, 3.6))
@@ -153,8 +154,8 @@ def _one_parameter(sweep, published, labels, meta, perf) -> list[Figure]:
 def _heat_maps(sweep, labels) -> list[Figure]:
     px, py = sweep["parameters"]
     xs, ys = px["values"], py["values"]
-    controllers = list(dict.fromkeys(c for pt in sweep["points"].values()
-                                     for c in pt["controllers"]))
+    controllers = [c for c, _ in as_listed(dict.fromkeys(
+        c for pt in sweep["points"].values() for c in pt["controllers"]), labels)]
     out = []
     for c in controllers:
         grid = np.full((len(ys), len(xs)), np.nan)
