@@ -229,6 +229,31 @@ def run(experiment: Experiment, set: Set = None, out: Out = None, cache_dir: Cac
     typer.echo(f"report: {folder}")
 
 
+@app.command()
+def export(experiment: Experiment, set: Set = None, out: Annotated[Optional[Path], typer.Option(
+               help="Folder the files go to [default: exports/NAME].")] = None,
+           format: Annotated[str, typer.Option(
+               "--format", metavar="csv|mat",
+               help="csv: a CSV per run and an .npz per closed loop; mat: runs.mat and "
+                    "closed_loops.mat for MATLAB.")] = "csv",
+           cache_dir: CacheDir = None, force: Force = False, quiet: Quiet = False):
+    """Write every run's time series and every linear design's closed loop, for use
+    outside suspctl (from the cache, or computed)."""
+    from suspctl.config.loader import load_experiment
+    from suspctl.pipeline.export import FORMATS, export as write
+
+    if format not in FORMATS:
+        _fail(ExperimentError(f"--format must be one of {', '.join(FORMATS)}, not {format!r}"))
+    r = Reporter(quiet)
+    try:
+        target = out or Path("exports") / load_experiment(experiment, set or []).name
+        files = write(experiment, target, format, cache_dir=cache_dir, force=force,
+                      overrides=set or [], notify=r.notify, progress=r.progress)
+    except SuspctlError as e:
+        _fail(e)
+    typer.echo(f"{len(files)} files in {target}")
+
+
 @app.command("reproduce-all")
 def reproduce_all(
     experiments: Annotated[Path, typer.Option(help="Folder of experiment files.")] = Path("experiments"),
@@ -437,6 +462,41 @@ def diff(
     typer.echo(f"{len(differences)} quantities differ")
     if differences:
         raise typer.Exit(EXIT_DIFFERS)
+
+
+@app.command()
+def compare(
+    a: Annotated[Path, typer.Argument(help="Experiment YAML file, report folder or metrics.json.")],
+    b: Annotated[Path, typer.Argument(help="The same kind as A.")],
+    set_a: Annotated[Optional[list[str]], typer.Option(
+        "--set-a", metavar="KEY.PATH=VALUE", help="Override a key of experiment A.")] = None,
+    set_b: Annotated[Optional[list[str]], typer.Option(
+        "--set-b", metavar="KEY.PATH=VALUE", help="Override a key of experiment B.")] = None,
+    rtol: Annotated[float, typer.Option(
+        help="Leave out metrics whose relative difference is at most this.")] = 0.0,
+    cache_dir: CacheDir = None, quiet: Quiet = False,
+):
+    """Two experiments side by side: the inputs that differ, then every metric that differs
+    with B's relative difference from A.
+
+    Experiment files are evaluated (from the cache, or computed); reports are compared as
+    they were written, their inputs as the report records them (model parameters and
+    overrides)."""
+    from suspctl.pipeline.compare import compare as side_by_side
+
+    r = Reporter(quiet)
+    try:
+        found = side_by_side(a, b, rtol=rtol, cache_dir=cache_dir, overrides_a=set_a or [],
+                             overrides_b=set_b or [], notify=r.notify, progress=r.progress)
+    except SuspctlError as e:
+        _fail(e)
+    typer.echo(f"inputs: {len(found.inputs)} differ")
+    for d in found.inputs:
+        typer.echo(f"  {d}")
+    typer.echo(f"metrics: {len(found.metrics)} of {found.compared} differ"
+               + (f" by more than {rtol:g} (relative)" if rtol else ""))
+    for d in found.metrics:
+        typer.echo(f"  {d}")
 
 
 @app.command()
