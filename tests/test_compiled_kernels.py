@@ -65,6 +65,9 @@ ACTUATORS = {
     "fault, delay, saturated": Chain(Faulty(0.2, effectiveness=(0.6, 1.0)), Delayed(0.001),
                                      Saturated(1500.0)),
     "sampled, saturated": Chain(Sampled(0.004), Saturated((800.0, 1200.0))),
+    # Sect. 6.3's chain, one faulty actuator: fault 1 (the front one dead) from 0.2 s
+    # instead of 6 s (a partial loss is in the chain above).
+    "front stuck at 0 N": Faulty(0.2, stuck=(True, False), stuck_value=(0.0, 0.0)),
 }
 
 
@@ -73,6 +76,8 @@ ACTUATORS = {
     ("ch4_2_adaptive_backstepping.yaml", "passive"),
     ("ch4_2_adaptive_backstepping.yaml", "abs_tr05"),
     ("ch5_1_saturated_arc.yaml", "s1"),  # friction forces, filtered reference, compensator
+    ("ch6_3_fault_1.yaml", "a"),  # fault-tolerant ARC: α, β adapted
+    ("ch6_3_fault_1.yaml", "c"),  # its traditional ARC: the fault sets collapsed
 ])
 def test_compiled_and_python_runs_agree(experiment, controller, actuator, tmp_path):
     car, law, road, dt, x0 = _loop(experiment, controller, tmp_path)

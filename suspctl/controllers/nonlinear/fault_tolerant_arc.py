@@ -84,10 +84,69 @@ from functools import cached_property
 import numpy as np
 
 from suspctl.controllers.law import RuntimeLaw
-from suspctl.controllers.nonlinear.body_axes import BodyAxes
+from suspctl.controllers.nonlinear.body_axes import (BodyAxes, body_position, body_suspension,
+                                                     body_to_actuators, body_velocity)
 from suspctl.controllers.nonlinear.body_loop import half_car_model
-from suspctl.controllers.nonlinear.projection import Projection
-from suspctl.controllers.nonlinear.reference import QuarticReference
+from suspctl.controllers.nonlinear.projection import Projection, estimate, rate
+from suspctl.controllers.nonlinear.reference import QuarticReference, quartic
+from suspctl.kernels import Kernel, compiled, jitable, vector
+
+# The kernels' parameters: [kz, kφ, kpz, kpφ, γ (6), the sets' lower (6), upper (6) bounds,
+# κ, δ1, δ2, ε1a, ε2a, ε1b, ε2b, rz's and rφ's x0 (2), v0 (2), Tr, the body (body_axes.py)].
+_BODY = 34
+
+
+@jitable
+def _errors(p, t, x):
+    """[pz, pφ] with pi = ėi + ki·ei, and [Az, Aφ] = r̈ − k·ė (6.76)–(6.77)."""
+    body = p[_BODY:]
+    r, dr, ddr = quartic(p[29:31], p[31:33], p[33], t)
+    de = body_velocity(body, x) - dr
+    k_error = p[0:2]
+    return de + k_error * (body_position(body, x) - r), ddr - k_error * de
+
+
+@jitable
+def _law(p, t, xi, x):
+    """(u*, its adaptive part ua*, [h1, h2]): (6.78)–(6.80) and the robust part after
+    (6.82)."""
+    body = p[_BODY:]
+    lower, upper = p[10:16], p[16:22]
+    est = estimate(xi, lower, upper)
+    width = upper - lower
+    a, b = body[0], body[1]
+    e, acc = _errors(p, t, x)
+    axes = body_suspension(body, x) + est[:2] * acc - p[2:4] * e          # [Uz, Uφ]
+    u_a = (body_to_actuators(body, axes) - est[4:]) / est[2:4]            # (6.79)–(6.80)
+    bracket = np.array([
+        width[4] + width[5] + width[0] * abs(acc[0]) + width[2] * abs(u_a[0])
+        + width[3] * abs(u_a[1]),
+        a * (width[2] * abs(u_a[0]) + width[4]) + b * (width[3] * abs(u_a[1]) + width[5])
+        + width[1] * abs(acc[1])])
+    h = bracket**2 / p[25:27] + p[23:25]**2 / p[27:29]
+    u_s = body_to_actuators(body, -h * e / 4) / lower[2:4]
+    return u_a + u_s, u_a, h                                              # (6.78)
+
+
+@jitable
+def _gradient(p, t, x, commanded):
+    """γ·τ of (6.81)–(6.82) for [M̂, Î, α̂1, α̂2, β̂1, β̂2], with u* = ``commanded``."""
+    body = p[_BODY:]
+    e, acc = _errors(p, t, x)
+    corner = np.array([e[0] + body[0] * e[1], e[0] - body[1] * e[1]])
+    tau = np.empty(6)
+    tau[:2] = -e * acc
+    tau[2:4] = corner * commanded
+    tau[4:] = corner
+    return p[4:10] * tau
+
+
+def _output(p, t, xi, x, measured):
+    return _law(p, t, xi, x)[0]
+
+
+def _derivative(p, t, xi, x, commanded, applied):
+    return rate(xi, _gradient(p, t, x, commanded), p[10:16], p[16:22], p[22])
 
 
 @dataclass(frozen=True)
@@ -164,40 +223,34 @@ class FaultTolerantArc(RuntimeLaw):
     def initial_state(self) -> np.ndarray:
         return self.sets.estimate(np.asarray(self.initial_estimate, dtype=float))
 
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        return np.concatenate([
+            self.k_error, self.k_feedback, self.rate, self.sets.parameters,
+            self.friction_bound, self.epsilon_a, self.epsilon_b, self.reference.parameters,
+            self.body.parameters]).astype(float)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _output, "derivative": _derivative}, self._parameters)
+
     def errors(self, t: float, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """[pz, pφ] and [Az, Aφ] = r̈ − k·ė."""
-        r, dr, ddr = self.reference(t)
-        de = self.body.velocity(x) - dr
-        return de + self.k_error * (self.body.position(x) - r), ddr - self.k_error * de
+        return compiled(_errors)(self._parameters, float(t), vector(x))
 
     def law(self, t: float, xi: np.ndarray, x: np.ndarray):
         """(u*, its adaptive part ua*, [h1, h2])."""
-        est = self.sets.estimate(xi)
-        alpha, beta = est[2:4], est[4:]
-        width = self.sets.upper - self.sets.lower
-        a, b = self.body.vehicle.a, self.body.vehicle.b
-        p, acc = self.errors(t, x)
-        axes = self.body.suspension(x) + est[:2] * acc - self.k_feedback * p   # [Uz, Uφ]
-        u_a = (self.body.to_actuators(axes) - beta) / alpha              # (6.79)–(6.80)
-        bracket = np.array([
-            width[4:].sum() + width[0] * abs(acc[0]) + width[2:4] @ np.abs(u_a),
-            a * (width[2] * abs(u_a[0]) + width[4]) + b * (width[3] * abs(u_a[1]) + width[5])
-            + width[1] * abs(acc[1])])
-        h = bracket**2 / self.epsilon_a + self.friction_bound**2 / self.epsilon_b
-        u_s = self.body.to_actuators(-h * p / 4) / self.sets.lower[2:4]
-        return u_a + u_s, u_a, h                                        # (6.78)
+        return compiled(_law)(self._parameters, float(t), vector(xi), vector(x))
 
     def output(self, t: float, xi: np.ndarray, x: np.ndarray) -> np.ndarray:
-        return self.law(t, xi, x)[0]
+        return compiled(_output)(self._parameters, float(t), vector(xi), vector(x),
+                                 np.zeros(0))
 
     def gradient(self, t: float, x: np.ndarray, commanded: np.ndarray) -> np.ndarray:
         """γ·τ of (6.81)–(6.82) for [M̂, Î, α̂1, α̂2, β̂1, β̂2], with u* = ``commanded``."""
-        a, b = self.body.vehicle.a, self.body.vehicle.b
-        p, acc = self.errors(t, x)
-        corner = np.array([p[0] + a * p[1], p[0] - b * p[1]])
-        return self.rate * np.concatenate([-p * acc, corner * commanded, corner])
+        return compiled(_gradient)(self._parameters, float(t), vector(x), vector(commanded))
 
     def derivative(self, t: float, xi: np.ndarray, x: np.ndarray, commanded: np.ndarray,
                    applied: np.ndarray) -> np.ndarray:
         """The engine passes the law's own output at this stage as ``commanded``."""
-        return self.sets.rate(xi, self.gradient(t, x, commanded))
+        return compiled(_derivative)(self._parameters, float(t), vector(xi), vector(x),
+                                     vector(commanded), vector(applied))
