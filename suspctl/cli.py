@@ -229,6 +229,20 @@ def run(experiment: Experiment, set: Set = None, out: Out = None, cache_dir: Cac
     typer.echo(f"report: {folder}")
 
 
+def _loaded(files: list[Path]) -> dict:
+    """Name → experiment of each file that loads (the others' errors are already said)."""
+    from suspctl.config.loader import load_experiment
+
+    loaded = {}
+    for path in files:
+        try:
+            experiment = load_experiment(path)
+        except SuspctlError:
+            continue
+        loaded[experiment.name] = experiment
+    return loaded
+
+
 @app.command("reproduce-all")
 def reproduce_all(
     experiments: Annotated[Path, typer.Option(help="Folder of experiment files.")] = Path("experiments"),
@@ -310,7 +324,7 @@ def reproduce_all(
         except SuspctlError as e:  # the executor itself (an unreachable scheduler)
             _fail(e)
     try:
-        index = write_index(out)
+        index = write_index(out, _loaded(files))
     except OSError as e:
         _say_error(f"{out}: cannot write the index: {e.strerror}")
         codes.add(EXIT_COMPUTATION_FAILED)

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from suspctl.evaluation.iso2631_comfort import scale_text
+from suspctl.fingerprint import digest
 from suspctl.reporting.settings import fmt, percent
 from suspctl.reporting.document import Document, Heading, Link, Paragraph, Styled, Table
 from suspctl.reporting.folders import ReportFolder, book_reports, override_text
@@ -18,18 +20,33 @@ from suspctl.reporting.suspension_kinds import COLUMNS as KIND_COLUMNS, kinds_ro
 from suspctl.reporting.verdicts import COLOURS, VERDICTS, counts, counts_text, verdict
 
 
-def _summary_rows(m: dict) -> list[list[str]]:
+def stationary_inputs(m: dict, experiments: dict) -> frozenset[str]:
+    """The inputs of the report ``m`` (a metrics.json tree) that are stationary random
+    roads, read from the experiment it was run from: ``experiments`` maps names to loaded
+    experiments, taken only when its hash is the one in m's provenance (the same file and
+    overrides). None are known without it: metrics.json does not record its inputs'
+    kinds."""
+    e = experiments.get(m["experiment"])
+    if e is None or digest(e.model_dump(mode="json")) != m.get("provenance", {}).get(
+            "experiment_hash"):
+        return frozenset()
+    return frozenset(name for name, road in e.inputs.items() if road.stationary)
+
+
+def _summary_rows(m: dict, stationary: frozenset[str]) -> list[list[str]]:
+    """One row per run; its comfort class only on a stationary random road, as in the
+    experiment's own report."""
     rows = []
     for c, by_key in in_order(m["runs"]):
         for key, run in in_order(by_key):
-            measures = common_measures(run, m["signals"])
+            measures = common_measures(run, m["signals"], key.split("@")[0] in stationary)
             rows.append([m["experiment"], m["controllers"][c]["label"], key]
                         + [fmt(measures[label]) for label in _COLUMNS])
     return rows
 
 
-_COLUMNS = ["RMS z̈ (m/s²)", "ISO 2631 a_w (m/s²)", "stroke ratio", "tire ratio",
-            "force ratio", "drive energy (J)"]
+_COLUMNS = ["RMS z̈ (m/s²)", "ISO 2631 a_w (m/s²)", "comfort (ISO 2631-1 Annex C)",
+            "stroke ratio", "tire ratio", "force ratio", "drive energy (J)"]
 
 
 def _controllers(m: dict, shown: int = 6) -> str:
@@ -49,7 +66,9 @@ def _href(folder: ReportFolder, reports: Path, file: str) -> str:
     return (folder.path.relative_to(reports) / file).as_posix()
 
 
-def index_document(reports: Path) -> Document:
+def index_document(reports: Path, loaded: dict | None = None) -> Document:
+    """``loaded``: name → loaded experiment, the files the reports were run from
+    (for the kinds of their inputs, :func:`stationary_inputs`)."""
     reports = Path(reports)
     book, others = book_reports(reports)
     folders = [book[n] for n in sorted(book)]
@@ -104,15 +123,19 @@ def index_document(reports: Path) -> Document:
     doc.add(Paragraph("Common measures of every run: RMS and ISO 2631-1 weighted RMS of the "
                       "body (heave) acceleration, the largest peak ratios to the stroke limit, "
                       "to the static tire load and to the actuator limit (below 1: constraint "
-                      "met), and the energy the actuators put in."))
+                      "met), and the energy the actuators put in. On a stationary random "
+                      "road, the likely reaction to that a_w of ISO 2631-1 Annex C (two "
+                      "where its ranges overlap; " + scale_text() + ")."))
     doc.add(Table(["experiment", "suspension", "input"] + _COLUMNS,
-                  [row for m in experiments for row in _summary_rows(m)]))
+                  [row for m in experiments
+                   for row in _summary_rows(m, stationary_inputs(m, loaded or {}))]))
     return doc
 
 
-def write_index(reports: Path) -> Path:
-    """reports/index.html and reports/report.pdf from the metrics.json files below."""
-    doc = index_document(reports)
+def write_index(reports: Path, loaded: dict | None = None) -> Path:
+    """reports/index.html and reports/report.pdf from the metrics.json files below;
+    ``loaded`` as in :func:`index_document`."""
+    doc = index_document(reports, loaded)
     (reports / "report.pdf").write_bytes(render_pdf(doc, {}))
     path = reports / "index.html"
     path.write_text(render_html(doc))
