@@ -17,8 +17,8 @@ from reportlab.lib.styles import getSampleStyleSheet
 from reportlab.lib.units import mm
 from reportlab.pdfbase import pdfmetrics
 from reportlab.pdfbase.ttfonts import TTFont
-from reportlab.platypus import (Image, KeepTogether, ListFlowable, ListItem, Paragraph,
-                                SimpleDocTemplate, Spacer, Table, TableStyle)
+from reportlab.platypus import (CondPageBreak, Image, KeepTogether, ListFlowable, ListItem,
+                                Paragraph, SimpleDocTemplate, Spacer, Table, TableStyle)
 
 from suspctl.reporting import document as d
 
@@ -26,6 +26,21 @@ _FONT = "DejaVuSans"
 _CELL_SIZE = 6.5
 _PADDING = 13.0
 """Left plus right padding of a table cell (pt: reportlab's 6 each) and a point to spare."""
+_MARGIN = 15 * mm
+_FRAME = (A4[0] - 2 * _MARGIN - 12, A4[1] - 2 * _MARGIN - 12)
+"""The width and height a page's text frame holds (pt; reportlab pads a frame by 6)."""
+RUNS_ON = 1 / 3
+"""A table or text taller than this share of a page runs on from where it is, only its
+start kept with its headings; a shorter one (and a figure) moves whole to the next page
+when it does not fit."""
+LEAD_ROWS = 3
+"""The rows of a table that run on kept on the page of its heading and header."""
+
+
+def _height(flowables: list) -> float:
+    """The height ``flowables`` take in a page's frame, with the space around each."""
+    return sum(f.wrap(*_FRAME)[1] + f.getSpaceBefore() + f.getSpaceAfter()
+               for f in flowables)
 
 
 def _register_font() -> str:
@@ -131,16 +146,21 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
     caption = styles["Italic"].clone("caption")
     cell = styles["BodyText"].clone("cell", fontSize=_CELL_SIZE, leading=8, splitLongWords=1)
     head = cell.clone("head", fontName=font + "-Bold")
-    width = A4[0] - 30 * mm
+    width = A4[0] - 2 * _MARGIN
     story = [Paragraph(escape(doc.title), styles["Title"])]
     held: list = []  # headings waiting for what follows them
 
-    def add(*flowables) -> None:
-        """Flowables of one block, on one page with the headings before it (a block
-        taller than a page starts right after them and runs on)."""
+    def add(*flowables, lead: list | None = None) -> None:
+        """Flowables of one block, on one page with the headings before it; a block that
+        runs on (a table or text taller than RUNS_ON of a page) starts right after them
+        when ``lead`` (its first rows) fits there, so no page is left mostly blank."""
         nonlocal held
         parts = held + list(flowables)
-        story.append(KeepTogether(parts) if len(parts) > 1 else parts[0])
+        if lead is not None and _height(list(flowables)) > RUNS_ON * _FRAME[1]:
+            story.append(CondPageBreak(_height(held + lead)))
+            story.extend(parts)
+        else:
+            story.append(KeepTogether(parts) if len(parts) > 1 else parts[0])
         story.append(Spacer(1, 4 * mm))
         held = []
 
@@ -148,11 +168,13 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
         if isinstance(b, d.Heading):
             held.append(Paragraph(escape(b.text), styles[f"Heading{b.level}"]))
         elif isinstance(b, d.Paragraph):
-            add(Paragraph(escape(b.text), styles["BodyText"]))
+            text = Paragraph(escape(b.text), styles["BodyText"])
+            add(text, lead=[Spacer(1, 4 * styles["BodyText"].leading)])
         elif isinstance(b, d.Bullets):
-            add(ListFlowable(
-                [ListItem(Paragraph(escape(x), styles["BodyText"]), leftIndent=10)
-                 for x in b.items], bulletType="bullet", start="•", leftIndent=10))
+            items = [ListItem(Paragraph(escape(x), styles["BodyText"]), leftIndent=10)
+                     for x in b.items]
+            add(ListFlowable(items, bulletType="bullet", start="•", leftIndent=10),
+                lead=[Paragraph(escape(b.items[0]), styles["BodyText"])])
         elif isinstance(b, d.Table):
             # the caption is the table's first row, spanning it: repeated with the header
             # on every page the table runs to, never apart from it
@@ -165,13 +187,16 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
                       for h, r in zip(b.header, rooms)]]
             data += [[Paragraph(_markup(c, r, font), cell) for c, r in zip(row, rooms)]
                      for row in b.rows]
-            t = Table(data, colWidths=widths, repeatRows=top + 1, hAlign="LEFT")
-            t.setStyle(TableStyle([("SPAN", (0, 0), (-1, 0)), ("LEFTPADDING", (0, 0), (0, 0), 0)]
-                                  * top
-                                  + [("GRID", (0, top), (-1, -1), 0.3, colors.grey),
-                                     ("BACKGROUND", (0, top), (-1, top), colors.whitesmoke),
-                                     ("VALIGN", (0, 0), (-1, -1), "TOP")]))
-            add(t)
+            style = TableStyle([("SPAN", (0, 0), (-1, 0)), ("LEFTPADDING", (0, 0), (0, 0), 0)]
+                               * top
+                               + [("GRID", (0, top), (-1, -1), 0.3, colors.grey),
+                                  ("BACKGROUND", (0, top), (-1, top), colors.whitesmoke),
+                                  ("VALIGN", (0, 0), (-1, -1), "TOP")])
+            t, start = (Table(rows, colWidths=widths, repeatRows=top + 1, hAlign="LEFT")
+                        for rows in (data, data[:top + 1 + LEAD_ROWS]))
+            t.setStyle(style)
+            start.setStyle(style)
+            add(t, lead=[start])
         elif isinstance(b, d.Figure):
             img = Image(io.BytesIO(folder[b.path]))
             scale = min(width / img.imageWidth, 200 * mm / img.imageHeight)
@@ -181,6 +206,6 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
         story.extend(held)
     buf = io.BytesIO()
     SimpleDocTemplate(buf, pagesize=A4, title=doc.title, author="suspctl", creator="suspctl",
-                      invariant=1, leftMargin=15 * mm, rightMargin=15 * mm,
-                      topMargin=15 * mm, bottomMargin=15 * mm).build(story)
+                      invariant=1, leftMargin=_MARGIN, rightMargin=_MARGIN,
+                      topMargin=_MARGIN, bottomMargin=_MARGIN).build(story)
     return buf.getvalue()
