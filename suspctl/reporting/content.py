@@ -113,7 +113,7 @@ def _design_rows(evaluation, labels: dict[str, str]) -> list[list[str]]:
         if gain is None and c.structure is not None:
             gain_text = c.structure
         rows.append([
-            labels[name], c.type, c.status.value, fmt(c.gamma), gain_text,
+            labels[name], c.type, c.status.value.replace("_", " "), fmt(c.gamma), gain_text,
             fmt(cert.stable), fmt(cert.max_real_part),
             fmt((cert.hinf or {}).get("slicot")), fmt((cert.hinf or {}).get("rel_diff"), 2),
             fmt((cert.band_hinf or {}).get("sweep")), fmt((cert.h2 or {}).get("gramian")),
@@ -264,21 +264,19 @@ def experiment_document(experiment, evaluation, metrics: dict,
                    for s, r in (c.certificate.simulated_peak_ratios or {}).items()],
                   "Constraint ratios seen in simulation (below 1: constraint met)"))
 
-    doc.add(Heading("Appendix: certificate detail"))
-    doc.add(*_lmi_tables(evaluation, labels))
-    for n, c in evaluation.controllers.items():
-        for t in c.tables:
-            doc.add(Table(t.header, [[fmt(x) for x in row] for row in t.rows],
-                          f"{labels[n]}: {t.caption}"))
+    appendix = _lmi_tables(evaluation, labels) + [
+        Table(t.header, [[fmt(x) for x in row] for row in t.rows], f"{labels[n]}: {t.caption}")
+        for n, c in evaluation.controllers.items() for t in c.tables]
     details = _details(e, evaluation, labels)
     if details:
-        doc.add(Heading("Actuators in the loop", 3))
-        doc.add(*details)
+        appendix += [Heading("Actuators in the loop", 3), *details]
+    if appendix:  # a passive car has no certificate detail: no empty appendix
+        doc.add(Heading("Appendix: certificate detail"), *appendix)
 
     doc.add(Heading("Provenance"))
     prov = metrics["provenance"]
     doc.add(Table(["item", "value"], [[k, fmt(v)] for k, v in prov.items() if k != "packages"]
-                  + [[f"{k} version", v] for k, v in prov["packages"].items()], "Provenance"))
+                  + [[f"{k} version", v] for k, v in prov["packages"].items()]))
     times = [[labels[n], f"{c.lmi.solve_time:.3g}"] for n, c in evaluation.controllers.items()
              if c.lmi is not None]
     if times:

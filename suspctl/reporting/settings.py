@@ -13,7 +13,7 @@ from pydantic import BaseModel
 
 _UNIT = re.compile(r"\(([^()]{1,14})\)")
 _SYMBOLS = {"m", "s", "N", "Hz", "rad", "kg", "J", "W", "V", "A", "Ω", "F", "g", "%", "°",
-            "km", "h", "mm", "cm", "ms", "kN", "kW", "Wh", "min", "deg"}
+            "km", "h", "mm", "cm", "ms", "kN", "kW", "Wh", "min", "deg", "bytes"}
 """What a unit is made of (with ·, /, powers and digits between)."""
 
 
