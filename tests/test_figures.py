@@ -76,6 +76,30 @@ def test_time_responses(drawn):
     assert len(legend.get_texts()) == N_CONTROLLERS  # one entry a controller
 
 
+def test_many_signal_groups_go_in_two_columns_of_panels(drawn):
+    """A full car's ten signal groups: two columns of five panels, each with its unit, the
+    figure about as wide as tall (readable at a page's width), every axis labelled."""
+    meta = {f"acc{i}": Signal(f"acc{i}", f"a{i}", "m/s²", Kind.BODY_ACCELERATION)
+            for i in range(7)}
+    meta.update({f"stroke{j}": Signal(f"stroke{j}", f"Δy{j}", "m", Kind.STROKE, 0.1)
+                 for j in range(4)})
+    meta.update({f"force{j}": Signal(f"force{j}", f"u{j}", "N", Kind.FORCE, 1000.0)
+                 for j in range(4)})  # 7 + 2 groups: an odd count
+    run = {n: np.sin(T + k) for k, n in enumerate(meta)}
+    figures.time_responses(T, {"c0": run, "c1": run}, LABELS, meta, "Responses")
+    (fig,) = drawn
+    _check(fig)
+    assert len(fig.axes) == 9
+    columns = {round(a.get_position().x0, 2) for a in fig.axes}
+    assert len(columns) == 2
+    assert all(a.get_ylabel() for a in fig.axes)
+    width, height = fig.get_size_inches()
+    assert 0.7 < width / height < 1.6
+    bottoms = [min(fig.axes, key=lambda a: a.get_position().y0 if round(
+        a.get_position().x0, 2) == x else 9) for x in columns]
+    assert all(a.get_xlabel() == "time (s)" for a in bottoms)
+
+
 def test_frequency_responses_group_variants(drawn):
     f = np.logspace(-1, 2, 200)
     sigma = {k: np.abs(np.sin(f + i)) + 1 for i, k in enumerate(

@@ -125,12 +125,6 @@ def _group(run: dict[str, np.ndarray], names: list[str], meta: dict[str, Signal]
     return np.stack([run[n] / meta[n].limit if ratio else run[n] for n in names])
 
 
-def _group(run: dict[str, np.ndarray], names: list[str], meta: dict[str, Signal],
-           ratio: bool) -> np.ndarray:
-    """The panel's signals of one run, corners × samples, as ratios to their limits or not."""
-    return np.stack([run[n] / meta[n].limit if ratio else run[n] for n in names])
-
-
 def _quantity(names: list[str], meta: dict[str, Signal], ratio: bool) -> str:
     """A panel's y label: "z̈s (m/s²)", "stroke / limit (–)"."""
     first = meta[names[0]]
@@ -138,20 +132,41 @@ def _quantity(names: list[str], meta: dict[str, Signal], ratio: bool) -> str:
     return f"{symbol} / limit (–)" if ratio else f"{symbol} ({first.unit})"
 
 
+PANEL_ROWS = 6
+"""The most panels one column of a response figure stacks: a record with more signal
+groups (the half and the full car) is drawn in two columns of panels, so the figure keeps
+the proportions of a page and stays readable when it is scaled to one."""
+
+
+def _layout(panels: list[list[str]], controllers: list[str]
+            ) -> tuple[list[tuple[list[str], list[list[str]]]], bool]:
+    """The columns of a response figure, each (controllers, panels), and whether they
+    split the panels (then no row shares a quantity): controllers beyond MAX_PER_PANEL
+    in columns of all the panels, else more than PANEL_ROWS panels in two columns."""
+    chunks = _chunks(controllers)
+    if len(chunks) > 1 or len(panels) <= PANEL_ROWS:
+        return [(drawn, panels) for drawn in chunks], False
+    half = -(-len(panels) // 2)
+    return [(chunks[0], panels[:half]), (chunks[0], panels[half:])], True
+
+
 def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                    labels: dict[str, str], meta: dict[str, Signal], title: str) -> bytes:
     """One panel per signal group, one colour per controller, one line style per corner;
-    more than MAX_PER_PANEL controllers in columns of panels. The controllers' legend
-    under the figure, each panel's corners beside it."""
-    panels = _panels(meta)
-    columns = _chunks(list(runs))
+    more than MAX_PER_PANEL controllers in columns of panels, more than PANEL_ROWS
+    panels in two columns. The controllers' legend under the figure, each panel's
+    corners beside it."""
+    layout, split = _layout(_panels(meta), list(runs))
+    rows = max(len(panels) for _, panels in layout)
     with plt.rc_context(_STYLE):
-        fig, grid = plt.subplots(len(panels), len(columns), sharex=True, sharey="row",
-                                 figsize=(7 * len(columns) ** 0.5, 1.9 * len(panels)),
-                                 squeeze=False)
+        fig, grid = plt.subplots(rows, len(layout), sharex=True,
+                                 sharey=False if split else "row",
+                                 figsize=(7 * len(layout) ** 0.5, 1.9 * rows), squeeze=False)
         handles = {}
-        for col, drawn in enumerate(columns):
-            axes = grid[:, col]
+        for col, (drawn, panels) in enumerate(layout):
+            axes = grid[:len(panels), col]
+            for ax in grid[len(panels):, col]:  # the shorter column of a split
+                ax.remove()
             for ax, names in zip(axes, panels):
                 ratio = as_ratios([meta[n] for n in names])
                 curves = []
@@ -166,15 +181,20 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                 if ratio:
                     for lim in (-1, 1):
                         ax.axhline(lim, color="k", ls="--", lw=0.8)
-                if col == 0:
+                if col == 0 or split:
                     ax.set_ylabel(_quantity(names, meta, ratio))
-                if len(names) > 1 and col == len(columns) - 1:
+                if len(names) > 1 and (split or col == len(layout) - 1):
                     _corner_legend(ax, [meta[n].label for n in names])
             axes[-1].set_xlabel("time (s)")
-            axes[0].set_title(title if len(columns) == 1 else
-                              f"{title}: " + ", ".join(labels[c] for c in drawn), fontsize=8
-                              if len(columns) > 1 else None)
-        fig.align_ylabels(grid[:, 0])
+            axes[-1].xaxis.set_tick_params(labelbottom=True)
+            if split:
+                fig.align_ylabels(axes)
+            if not split or col == 0:
+                axes[0].set_title(title if len(layout) == 1 or split else
+                                  f"{title}: " + ", ".join(labels[c] for c in drawn),
+                                  fontsize=8 if len(layout) > 1 and not split else None)
+        if not split:
+            fig.align_ylabels(grid[:, 0])
         _legend_below(grid[-1, 0], list(handles.values()), [labels[c] for c in handles])
         return _png(fig)
 
