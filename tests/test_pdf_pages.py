@@ -47,3 +47,50 @@ def test_a_short_table_that_does_not_fit_moves_whole_with_its_heading():
     doc.add(_table(per_page - 12))  # most of page 1
     doc.add(d.Heading("Then"), _table(8))  # fits on no page but the next one
     assert _pages(doc) == 2
+
+
+def test_long_lists_and_paragraphs_run_on():
+    doc = d.Document("pages")
+    doc.add(d.Paragraph("A short introduction."))
+    doc.add(d.Heading("Decisions"), d.Bullets([f"decision {i}: " + "a reason " * 30
+                                                for i in range(30)]))
+    doc.add(d.Paragraph("A long paragraph. " * 600))
+    assert pdf.render_pdf(doc, {}).startswith(b"%PDF")
+
+
+def test_a_figure_shrinks_into_the_room_left_rather_than_leave_it_blank():
+    fig = pdf._Figure([pdf.Paragraph("Figures")], _image(), pdf.Paragraph("a caption"))
+    w, h = fig.full
+    assert fig.wrap(500, 2 * h)[1] > h  # room: full size
+    assert fig.image.drawHeight == h
+    _, got = fig.wrap(500, 0.85 * h)  # a little short: shrunk to fit
+    assert got <= 0.85 * h and fig.image.drawHeight < h
+    assert fig.image.drawWidth / fig.image.drawHeight == w / h
+    assert fig.wrap(500, 0.3 * h)[1] > 0.3 * h  # far too short: full size, next page
+    assert fig.image.drawHeight == h and fig.split(500, 0.3 * h) == []
+
+
+def _image():
+    import io
+
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.new("RGB", (400, 300), "white").save(buf, format="PNG")
+    img = pdf.Image(io.BytesIO(buf.getvalue()))
+    img.drawWidth, img.drawHeight = 400.0, 300.0
+    return img
+
+
+def test_a_document_of_figures_renders():
+    import io
+
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.new("RGB", (700, 900), "white").save(buf, format="PNG")
+    doc = d.Document("figures")
+    doc.add(d.Heading("Figures"))
+    for i in range(3):
+        doc.add(d.Figure(f"f{i}.png", f"figure {i}"))
+    assert pdf.render_pdf(doc, {f"f{i}.png": buf.getvalue() for i in range(3)}).startswith(b"%PDF")

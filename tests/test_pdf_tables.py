@@ -49,3 +49,10 @@ def test_a_table_of_long_identifiers_renders(font):
     doc.add(d.Table(["quantity", "note"] + [f"column {i}" for i in range(8)],
                     [[PATH, "a note of several words"] + ["1.234"] * 8] * 3, "caption"))
     assert pdf.render_pdf(doc, {}).startswith(b"%PDF")
+
+
+def test_a_narrow_table_widens_for_its_caption():
+    page = 500.0
+    assert pdf._room_for_caption([40.0, 40.0], 200.0, page) == [100.0, 100.0]
+    assert pdf._room_for_caption([40.0, 20.0], 1000.0, page) == [200.0, 100.0]  # 60 %
+    assert pdf._room_for_caption([300.0, 100.0], 200.0, page) == [300.0, 100.0]

@@ -189,11 +189,13 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
             axes[-1].xaxis.set_tick_params(labelbottom=True)
             if split:
                 fig.align_ylabels(axes)
-            if not split or col == 0:
-                axes[0].set_title(title if len(layout) == 1 or split else
+            if not split:
+                axes[0].set_title(title if len(layout) == 1 else
                                   f"{title}: " + ", ".join(labels[c] for c in drawn),
-                                  fontsize=8 if len(layout) > 1 and not split else None)
-        if not split:
+                                  fontsize=8 if len(layout) > 1 else None)
+        if split:
+            fig.suptitle(title, fontsize=plt.rcParams["axes.titlesize"])
+        else:
             fig.align_ylabels(grid[:, 0])
         _legend_below(grid[-1, 0], list(handles.values()), [labels[c] for c in handles])
         return _png(fig)

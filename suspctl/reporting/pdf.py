@@ -17,8 +17,10 @@ from reportlab.lib.styles import getSampleStyleSheet
 from reportlab.lib.units import mm
 from reportlab.pdfbase import pdfmetrics
 from reportlab.pdfbase.ttfonts import TTFont
-from reportlab.platypus import (CondPageBreak, Image, KeepTogether, ListFlowable, ListItem,
-                                Paragraph, SimpleDocTemplate, Spacer, Table, TableStyle)
+from reportlab.pdfgen.canvas import Canvas
+from reportlab.platypus import (CondPageBreak, Flowable, Image, KeepTogether, ListFlowable,
+                                ListItem, Paragraph, SimpleDocTemplate, Spacer, Table,
+                                TableStyle)
 
 from suspctl.reporting import document as d
 
@@ -38,8 +40,10 @@ LEAD_ROWS = 3
 
 
 def _height(flowables: list) -> float:
-    """The height ``flowables`` take in a page's frame, with the space around each."""
-    return sum(f.wrap(*_FRAME)[1] + f.getSpaceBefore() + f.getSpaceAfter()
+    """The height ``flowables`` take in a page's frame, with the space around each
+    (measured on a canvas of their own: a list needs one to wrap)."""
+    canvas = Canvas(io.BytesIO())
+    return sum(f.wrapOn(canvas, *_FRAME)[1] + f.getSpaceBefore() + f.getSpaceAfter()
                for f in flowables)
 
 
@@ -126,6 +130,18 @@ def _widths(table: d.Table, font: str, width: float) -> list[float]:
     return [m + room * x / sum(lacking) for m, x in zip(least, lacking)]
 
 
+CAPTION_SHARE = 0.6
+"""The share of the page a narrow table widens to, at most, for its caption."""
+
+
+def _room_for_caption(widths: list[float], caption: float, page: float) -> list[float]:
+    """Column widths widened in proportion so that the table's caption (``caption`` pt
+    on one line) is not squeezed into a column of a few words a line (a two-column
+    table under a sentence); at most CAPTION_SHARE of the ``page``."""
+    target, total = min(caption, CAPTION_SHARE * page), sum(widths)
+    return widths if total >= target else [w * target / total for w in widths]
+
+
 def _water_level(widths: list[float], total: float) -> float:
     """The width c at which min(w, c) summed over the columns is ``total``."""
     ordered = sorted(widths)
@@ -134,6 +150,48 @@ def _water_level(widths: list[float], total: float) -> float:
         if sum(ordered[:i]) + rest * w >= total:
             return (total - sum(ordered[:i])) / rest
     return ordered[-1]
+
+
+SHRINK = 0.7
+"""The smallest scale a figure takes to fit the room left on a page (below it, the figure
+starts the next page at full size)."""
+
+
+class _Figure(Flowable):
+    """A figure with the headings before it and its caption, as one block that shrinks
+    (to SHRINK of its size at least) into the room left on a page rather than move to the
+    next and leave this one mostly blank."""
+
+    def __init__(self, headings: list, image: Image, caption: Paragraph):
+        super().__init__()
+        self.headings, self.image, self.caption = headings, image, caption
+        self.full = (image.drawWidth, image.drawHeight)
+
+    def _text(self):
+        return [*self.headings, self.caption]
+
+    def wrap(self, aW, aH):
+        heights = [f.wrap(aW, aH)[1] + f.getSpaceBefore() + f.getSpaceAfter()
+                   for f in self._text()]
+        room, (w, h) = aH - sum(heights), self.full
+        scale = 1.0 if h <= room or room < SHRINK * h else room / h
+        self.image.drawWidth, self.image.drawHeight = w * scale, h * scale
+        self.width, self.height = aW, sum(heights) + h * scale
+        return self.width, self.height
+
+    def split(self, aW, aH):
+        return []  # never apart: the whole block starts the next page
+
+    def draw(self):
+        y = self.height
+        for f in self.headings:
+            y -= f.getSpaceBefore() + f.height
+            f.drawOn(self.canv, 0, y)
+            y -= f.getSpaceAfter()
+        y -= self.image.drawHeight
+        self.image.drawOn(self.canv, 0, y)
+        self.caption.drawOn(self.canv, 0, y - self.caption.getSpaceBefore()
+                            - self.caption.height)
 
 
 def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
@@ -182,6 +240,9 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
             data = ([[Paragraph(escape(b.caption), caption)] + [""] * (len(b.header) - 1)]
                     if b.caption else [])
             widths = _widths(b, font, width)
+            if b.caption:
+                widths = _room_for_caption(widths, pdfmetrics.stringWidth(
+                    b.caption, font, caption.fontSize) + _PADDING, width)
             rooms = [w - _PADDING for w in widths]
             data += [[Paragraph(_markup(h, r, font + "-Bold"), head)
                       for h, r in zip(b.header, rooms)]]
@@ -201,7 +262,9 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
             img = Image(io.BytesIO(folder[b.path]))
             scale = min(width / img.imageWidth, 200 * mm / img.imageHeight)
             img.drawWidth, img.drawHeight = img.imageWidth * scale, img.imageHeight * scale
-            add(img, Paragraph(escape(b.caption), styles["Italic"]))
+            story.append(_Figure(held, img, Paragraph(escape(b.caption), styles["Italic"])))
+            story.append(Spacer(1, 4 * mm))
+            held = []
     if held:
         story.extend(held)
     buf = io.BytesIO()
