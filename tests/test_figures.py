@@ -98,6 +98,14 @@ def test_many_signal_groups_go_in_two_columns_of_panels(drawn):
     bottoms = [min(fig.axes, key=lambda a: a.get_position().y0 if round(
         a.get_position().x0, 2) == x else 9) for x in columns]
     assert all(a.get_xlabel() == "time (s)" for a in bottoms)
+    # their differences, where two controllers coincide, the same way
+    near = {n: x + 1e-4 * np.sin(40 * T) for n, x in run.items()}
+    figures.differences(T, {"c0": run, "c1": near}, LABELS, meta, "Differences",
+                        [(p, "c1", "c0") for p in range(9)])
+    fig = drawn[-1]
+    _check(fig)
+    assert len(fig.axes) == 9 and len({round(a.get_position().x0, 2) for a in fig.axes}) == 2
+    assert all(a.get_ylabel().startswith("Δ ") for a in fig.axes)
 
 
 def test_frequency_responses_group_variants(drawn):

@@ -150,6 +150,37 @@ def _layout(panels: list[list[str]], controllers: list[str]
     return [(chunks[0], panels[:half]), (chunks[0], panels[half:])], True
 
 
+def _grid(layout: list[tuple[list[str], list]], split: bool) -> tuple:
+    """A figure of stacked panels sharing the time axis, one column per entry of
+    ``layout`` (:func:`_layout`), and each column's axes (the shorter column of a split
+    without the rest), its last with the time ticks and label."""
+    rows = max(len(panels) for _, panels in layout)
+    fig, grid = plt.subplots(rows, len(layout), sharex=True, sharey=False if split else "row",
+                             figsize=(7 * len(layout) ** 0.5, 1.9 * rows), squeeze=False)
+    columns = []
+    for col, (_, panels) in enumerate(layout):
+        for ax in grid[len(panels):, col]:
+            ax.remove()
+        axes = list(grid[:len(panels), col])
+        axes[-1].set_xlabel("time (s)")
+        axes[-1].xaxis.set_tick_params(labelbottom=True)
+        columns.append(axes)
+    return fig, columns
+
+
+def _title(fig, columns: list, split: bool, title: str) -> None:
+    """Above a split figure's two columns, else above its first panel."""
+    if split:
+        fig.suptitle(title, fontsize=plt.rcParams["axes.titlesize"])
+    else:
+        columns[0][0].set_title(title)
+
+
+def _align(fig, columns: list, split: bool) -> None:
+    for axes in (columns if split else columns[:1]):
+        fig.align_ylabels(axes)
+
+
 def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                    labels: dict[str, str], meta: dict[str, Signal], title: str) -> bytes:
     """One panel per signal group, one colour per controller, one line style per corner;
@@ -157,16 +188,10 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
     panels in two columns. The controllers' legend under the figure, each panel's
     corners beside it."""
     layout, split = _layout(_panels(meta), list(runs))
-    rows = max(len(panels) for _, panels in layout)
     with plt.rc_context(_STYLE):
-        fig, grid = plt.subplots(rows, len(layout), sharex=True,
-                                 sharey=False if split else "row",
-                                 figsize=(7 * len(layout) ** 0.5, 1.9 * rows), squeeze=False)
+        fig, columns = _grid(layout, split)
         handles = {}
-        for col, (drawn, panels) in enumerate(layout):
-            axes = grid[:len(panels), col]
-            for ax in grid[len(panels):, col]:  # the shorter column of a split
-                ax.remove()
+        for col, ((drawn, panels), axes) in enumerate(zip(layout, columns)):
             for ax, names in zip(axes, panels):
                 ratio = as_ratios([meta[n] for n in names])
                 curves = []
@@ -185,19 +210,13 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                     ax.set_ylabel(_quantity(names, meta, ratio))
                 if len(names) > 1 and (split or col == len(layout) - 1):
                     _corner_legend(ax, [meta[n].label for n in names])
-            axes[-1].set_xlabel("time (s)")
-            axes[-1].xaxis.set_tick_params(labelbottom=True)
-            if split:
-                fig.align_ylabels(axes)
-            if not split:
-                axes[0].set_title(title if len(layout) == 1 else
-                                  f"{title}: " + ", ".join(labels[c] for c in drawn),
-                                  fontsize=8 if len(layout) > 1 else None)
-        if split:
-            fig.suptitle(title, fontsize=plt.rcParams["axes.titlesize"])
-        else:
-            fig.align_ylabels(grid[:, 0])
-        _legend_below(grid[-1, 0], list(handles.values()), [labels[c] for c in handles])
+            if len(layout) > 1 and not split:
+                axes[0].set_title(f"{title}: " + ", ".join(labels[c] for c in drawn),
+                                  fontsize=8)
+        if len(layout) == 1 or split:
+            _title(fig, columns, split, title)
+        _align(fig, columns, split)
+        _legend_below(columns[0][-1], list(handles.values()), [labels[c] for c in handles])
         return _png(fig)
 
 
@@ -233,11 +252,11 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
     panels = _panels(meta)
     shown = sorted({p for p, _, _ in pairs})
     order = list(dict.fromkeys((c, ref) for _, c, ref in pairs))
+    layout, split = _layout([panels[p] for p in shown], ["differences"])
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(len(shown), 1, sharex=True, squeeze=False,
-                                 figsize=(7, 1.9 * len(shown)))
+        fig, columns = _grid(layout, split)
         handles = {}
-        for ax, p in zip(axes[:, 0], shown):
+        for ax, p in zip([ax for axes in columns for ax in axes], shown):
             names = panels[p]
             ratio = as_ratios([meta[n] for n in names])
             curves = []
@@ -256,10 +275,9 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
             ax.set_ylabel("Δ " + _quantity(names, meta, ratio))
             if len(names) > 1:
                 _corner_legend(ax, [meta[n].label for n in names])
-        axes[0, 0].set_title(title)
-        axes[-1, 0].set_xlabel("time (s)")
-        fig.align_ylabels(axes[:, 0])
-        _legend_below(axes[-1, 0], list(handles.values()),
+        _title(fig, columns, split, title)
+        _align(fig, columns, split)
+        _legend_below(columns[0][-1], list(handles.values()),
                       [f"{labels[c]} − {labels[ref]}" for c, ref in handles], columns=1)
         return _png(fig)
 
