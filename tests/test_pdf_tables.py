@@ -56,3 +56,11 @@ def test_a_narrow_table_widens_for_its_caption():
     assert pdf._room_for_caption([40.0, 40.0], 200.0, page) == [100.0, 100.0]
     assert pdf._room_for_caption([40.0, 20.0], 1000.0, page) == [200.0, 100.0]  # 60 %
     assert pdf._room_for_caption([300.0, 100.0], 200.0, page) == [300.0, 100.0]
+
+
+def test_a_number_is_never_broken_at_its_decimal_point(font):
+    room = _width("1.5e+04", font)
+    assert pdf._fitted("1.5e+04", room, font) == "1.5e+04"  # exactly as wide: it fits
+    lines = pdf._fitted("controllers.entire.gain.0.1", _width("controllers.", font) + 1,
+                        font).split("<br/>")
+    assert "0.1" in lines[-1] and not any(x.endswith("0.") for x in lines)

@@ -61,11 +61,13 @@ def _register_font() -> str:
 WIDEST_WORD = 0.22
 """The largest share of the page a column claims for its longest word."""
 
-_AFTER_PATH_SEPARATOR = re.compile(r"(?<=[./@=,:;])")
+_AFTER_PATH_SEPARATOR = re.compile(r"(?<=[/@=,:;])|(?<=[^\W\d]\.)|(?<=\d\.)(?=[^\W\d])")
 _AFTER_NAME_SEPARATOR = re.compile(r"(?<=[_-])")
 """Where an identifier may break: after the separators of a path (controllers.|k244.|
-gamma), and inside a part too long for the column after those of a name
-(ch2_1_|entire_|hinf)."""
+gamma; never at a number's decimal point, gain.|0.1), and inside a part too long for the
+column after those of a name (ch2_1_|entire_|hinf)."""
+_SPARE = 0.01
+"""pt: a word exactly as wide as its column's room fits (the widths are its own sums)."""
 
 
 def _fitted(text: str, room: float, font: str) -> str:
@@ -76,16 +78,17 @@ def _fitted(text: str, room: float, font: str) -> str:
     a separator still too wide is left to that cut."""
     out = []
     for word in re.split(r"(\s+)", text):
-        if pdfmetrics.stringWidth(word, font, _CELL_SIZE) <= room:
+        if pdfmetrics.stringWidth(word, font, _CELL_SIZE) <= room + _SPARE:
             out.append(escape(word))
             continue
         pieces = []
         for part in _AFTER_PATH_SEPARATOR.split(word):
-            fits = pdfmetrics.stringWidth(part, font, _CELL_SIZE) <= room
+            fits = pdfmetrics.stringWidth(part, font, _CELL_SIZE) <= room + _SPARE
             pieces += [part] if fits else _AFTER_NAME_SEPARATOR.split(part)
         lines = [""]
         for piece in pieces:
-            if lines[-1] and pdfmetrics.stringWidth(lines[-1] + piece, font, _CELL_SIZE) > room:
+            if lines[-1] and pdfmetrics.stringWidth(lines[-1] + piece, font,
+                                                    _CELL_SIZE) > room + _SPARE:
                 lines.append("")
             lines[-1] += piece
         out.append("<br/>".join(escape(line) for line in lines))

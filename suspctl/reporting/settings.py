@@ -46,9 +46,12 @@ def unit_of(description: str | None) -> str:
     return ""
 
 
-def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "") -> list[list[str]]:
+def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "",
+                 unit: str = "") -> list[list[str]]:
     """(setting, value, unit) of every set field of a section, nested sections and
-    mappings by dotted names; unset (None) and empty values left out."""
+    mappings by dotted names; unset (None) and empty values left out. ``unit``: the unit
+    the field holding this section states, for a field that states none of its own (the
+    amplitude of friction_pitch, "Fφ (N·m)")."""
     rows = []
     fields = type(section).model_fields
     for name, info in fields.items():
@@ -59,7 +62,7 @@ def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "
         if value is None or value == {} or value == []:
             continue
         if isinstance(value, BaseModel):
-            rows += section_rows(value, prefix=f"{key}.")
+            rows += section_rows(value, prefix=f"{key}.", unit=unit_of(info.description))
         elif isinstance(value, dict):
             for k, v in value.items():
                 if isinstance(v, BaseModel):
@@ -67,7 +70,8 @@ def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "
                 else:
                     rows.append([f"{key}.{k}", fmt(v), "SI" if isinstance(v, float) else ""])
         else:
-            rows.append([key, fmt(value), unit_of(info.description) or result_unit(key)])
+            rows.append([key, fmt(value),
+                         unit_of(info.description) or result_unit(key) or unit])
     return rows
 
 

@@ -21,7 +21,9 @@ class RaisedCosineSpec(RoadSpec):
     omega: Positive
     """ω (rad/s)."""
     start: NonNegative = 1.0
+    """Time t0 the bump starts (s)."""
     end: Positive = 1.25
+    """Time t1 the bump ends (s)."""
     speed: Positive | None = None
     """Vehicle speed (m/s), needed only to delay the rear wheels by (a+b)/V."""
 

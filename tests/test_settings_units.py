@@ -1,0 +1,26 @@
+"""The model and input tables give every setting its unit: a nested section's field
+without a unit of its own takes the one its section states (friction_pitch in N·m), and
+a raised-cosine bump's start and end times are in seconds."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from suspctl.config.loader import load_experiment
+from suspctl.reporting.settings import section_rows
+
+EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
+
+
+def _units(rows):
+    return {k: u for k, _, u in rows}
+
+
+def test_friction_amplitudes_take_their_force_or_moment_unit():
+    e = load_experiment(EXPERIMENTS / "ch5_1_saturated_arc.yaml")
+    units = _units(section_rows(e.vehicle, skip=("model", "preset", "params")))
+    assert units["friction_heave.amplitude"] == "N"
+    assert units["friction_pitch.amplitude"] == "N·m"
+    assert units["friction_heave.frequency"] == "Hz"
+    road = _units(section_rows(e.inputs["bump"], skip=("type",)))
+    assert road["start"] == road["end"] == "s" and road["omega"] == "rad/s"
