@@ -152,6 +152,15 @@ def test_coinciding_responses_get_a_figure_of_their_differences(drawn):
     assert [t.get_text() for t in legend.get_texts()] == ["controller c2 − controller c0"]
 
 
+def test_identical_responses_are_told_apart_from_coinciding_ones():
+    base = _response(0)
+    near = {n: x + 0.001 * np.sin(40 * T) for n, x in base.items()}
+    runs = {"c0": base, "c1": {n: x.copy() for n, x in base.items()}, "c2": near}
+    pairs = figures.coinciding_pairs(T, runs, META)
+    assert {(c, ref) for _, c, ref in pairs} == {("c1", "c0"), ("c2", "c0")}
+    assert figures.identical(runs, META, pairs) == [("c1", "c0")]
+
+
 def test_distinct_responses_have_no_differences():
     runs = {c: _response(i) for i, c in enumerate(CONTROLLERS[:3])}
     assert figures.coinciding_pairs(T, runs, META) == []

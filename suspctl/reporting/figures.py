@@ -243,6 +243,16 @@ def coinciding_pairs(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
     return out
 
 
+def identical(runs: dict[str, dict[str, np.ndarray]], meta: dict[str, Signal],
+              pairs: list[tuple[int, str, str]]) -> list[tuple[str, str]]:
+    """The (controller, the one it lies on) of ``pairs`` whose every drawn signal equals
+    the other's sample for sample (a saturation never reached): a figure of their
+    differences would be zeros, so a caption says it instead."""
+    names = [n for group in _panels(meta) for n in group]
+    return [(c, ref) for c, ref in dict.fromkeys((c, ref) for _, c, ref in pairs)
+            if all(np.array_equal(runs[c][n], runs[ref][n]) for n in names)]
+
+
 def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                 labels: dict[str, str], meta: dict[str, Signal], title: str,
                 pairs: list[tuple[int, str, str]]) -> bytes:

@@ -168,9 +168,14 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
         files[path] = figures.time_responses(t, drawn, labels, drawn_meta,
                                              f"Responses to input '{road}'{on}")
         pairs = figures.coinciding_pairs(t, drawn, drawn_meta)
+        same = figures.identical(drawn, drawn_meta, pairs)
+        pairs = [(p, c, ref) for p, c, ref in pairs if (c, ref) not in same]
         listed.append((path, f"Responses to input '{road}' ({e.inputs[road].type}){on}: body "
                              "accelerations and displacements, strokes, tire loads and forces; "
                              "limited signals as ratios to their limits (dashed ±1)."
+                             + "".join(f" {labels[c]}: exactly the response of {labels[ref]} "
+                                       "(every signal equal), drawn under it."
+                                       for c, ref in same)
                              + (" Curves that coincide here: their differences in the next "
                                 "figure." if pairs else "")))
         if pairs:
