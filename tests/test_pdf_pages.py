@@ -94,3 +94,30 @@ def test_a_document_of_figures_renders():
     for i in range(3):
         doc.add(d.Figure(f"f{i}.png", f"figure {i}"))
     assert pdf.render_pdf(doc, {f"f{i}.png": buf.getvalue() for i in range(3)}).startswith(b"%PDF")
+
+
+def _placed(doc: d.Document, monkeypatch) -> list[tuple[str, int]]:
+    """(what, page) of each paragraph (its text) and table ("table") as laid out."""
+    placed = []
+
+    class Recording(pdf.SimpleDocTemplate):
+        def afterFlowable(self, flowable):
+            if isinstance(flowable, pdf.Paragraph):
+                placed.append((flowable.getPlainText(), self.page))
+            elif isinstance(flowable, pdf.Table):
+                placed.append(("table", self.page))
+
+    monkeypatch.setattr(pdf, "SimpleDocTemplate", Recording)
+    pdf.render_pdf(doc, {})
+    return placed
+
+
+def test_a_heading_and_its_introduction_stay_with_the_table_they_introduce(monkeypatch):
+    per_page = _rows_on_a_page()
+    doc = d.Document("pages")
+    doc.add(_table(per_page - 14))  # most of page 1: room for the heading and the text
+    doc.add(d.Heading("Designs"), d.Paragraph("What the table shows. " * 8), _table(6))
+    placed = _placed(doc, monkeypatch)
+    page = dict(placed)
+    assert page["Designs"] == page["What the table shows. " * 7 + "What the table shows."] \
+        == [p for what, p in placed if what == "table"][-1] == 2

@@ -230,7 +230,10 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
             held.append(Paragraph(escape(b.text), styles[f"Heading{b.level}"]))
         elif isinstance(b, d.Paragraph):
             text = Paragraph(escape(b.text), styles["BodyText"])
-            add(text, lead=[Spacer(1, 4 * styles["BodyText"].leading)])
+            if held and _height([text]) < RUNS_ON * _FRAME[1]:
+                held.append(text)  # a section's introduction stays with what it introduces
+            else:
+                add(text, lead=[Spacer(1, 4 * styles["BodyText"].leading)])
         elif isinstance(b, d.Bullets):
             items = [ListItem(Paragraph(escape(x), styles["BodyText"]), leftIndent=10)
                      for x in b.items]
