@@ -270,9 +270,13 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
                 design.get("search_labels", {}),
                 f"γ {figures.unit_ratio(meta[perf].unit, vehicle.disturbance_unit)}")
             named = [design.get("search_labels", {}).get(k, k).split(" (")[0] for k in keys]
+            failed = sorted({p.get("status", "no γ").replace("_", " ") for p in points
+                             if p.get("gamma") is None})
             listed.append((path, f"{labels[c]}: the bound γ at every searched value of "
                                  f"{' and '.join(named)}; the design's own "
-                                 "(framed, or the dashed line)."))
+                                 "(framed, or the dashed line)."
+                                 + (f" Blank: no γ there ({', '.join(failed)})."
+                                    if failed and len(keys) > 1 else "")))
     for plot in plots:
         path = f"figures/plot_{plot.spec.name}.png"
         files[path] = figures.metric_plot(plot)
