@@ -75,15 +75,31 @@ def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "
     return rows
 
 
-_BY_NAME = [("voltage", "V"), ("work", "J"), ("heat", "J"), ("energy", "J"),
-            ("time", "s"), ("power", "W"), ("peak_applied", "N"), ("peak_commanded", "N"),
-            ("force", "N"), ("frequency", "Hz"), ("_hz", "Hz"), ("ratio", "–")]
-"""The unit of a result key by what it names (first match)."""
+_BY_NAME = [("share", "–"), ("ratio", "–"), ("rel_diff", "–"), ("scale", "–"),
+            ("integral", ""), ("force_power", "N²"), ("voltage", "V"), ("work", "J"),
+            ("heat", "J"), ("energy", "J"), ("over", ""), ("power", "W"), ("time", "s"),
+            ("damping", "N·s/m"), ("resistance", "Ω"), ("force_constant", "N/A"),
+            ("peak_applied", "N"), ("peak_commanded", "N"), ("force", "N"),
+            ("frequency", "Hz"), ("hz", "Hz")]
+"""The unit of a result key by the words it names (whole words between underscores, the
+first rule that matches): a share, ratio or relative difference has none (–), an
+integral over frequency or a list over a swept value ("over_motor_damping") no unit
+known, else the quantity's own (capacitor_work J, force_power = E[F²] N²)."""
+
+
+def _named(part: str, words: str) -> bool:
+    return re.search(rf"(?:^|_){re.escape(words)}(?:_|$)", part) is not None
 
 
 def result_unit(key: str) -> str:
-    """The unit a result key names: capacitor_work J, charging_time s, final_voltage V."""
-    return next((u for word, u in _BY_NAME if word in key), "")
+    """The unit a result key names, by its last part (capacitor_work J, final_voltage
+    V, band_share_force_power –; self_powered none: "powered" is not "power"), else by
+    the nearest part above it that names one (circuit_time.capacitor s)."""
+    for part in reversed(key.split(".")):
+        unit = next((u for words, u in _BY_NAME if _named(part, words)), None)
+        if unit is not None:
+            return unit
+    return ""
 
 
 def result_rows(values: dict) -> list[list[str]]:
@@ -97,8 +113,10 @@ def result_rows(values: dict) -> list[list[str]]:
                 walk(v, path + [k])
             return
         words = [p.replace("_", " ") for p in path]
+        yes_no = isinstance(node, bool) or (isinstance(node, list) and node
+                                            and all(isinstance(x, bool) for x in node))
         rows.append([words[0] + (", " + ", ".join(words[1:]) if words[1:] else ""),
-                     fmt(node), result_unit(".".join(path))])
+                     fmt(node), "" if yes_no else result_unit(".".join(path))])
 
     walk(values, [])
     return rows
