@@ -108,6 +108,14 @@ def test_many_signal_groups_go_in_two_columns_of_panels(drawn):
     assert all(a.get_ylabel().startswith("Δ ") for a in fig.axes)
 
 
+def test_many_law_signals_go_in_two_columns(drawn):
+    curves = {c: {f"state {k} (m)": np.sin(T + k) for k in range(8)} for c in CONTROLLERS[:2]}
+    figures.states(T, curves, LABELS, "Signals")
+    (fig,) = drawn
+    _check(fig)
+    assert len(fig.axes) == 8 and len({round(a.get_position().x0, 2) for a in fig.axes}) == 2
+
+
 def test_frequency_responses_group_variants(drawn):
     f = np.logspace(-1, 2, 200)
     sigma = {k: np.abs(np.sin(f + i)) + 1 for i, k in enumerate(

@@ -297,17 +297,17 @@ def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict
     """Internal states of actuators over time (the capacitor voltage of Sect. 8.3): one
     panel per state, one line per controller."""
     names = list(dict.fromkeys(n for by_name in curves.values() for n in by_name))
+    layout, split = _layout([[n] for n in names], ["states"])
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(len(names), 1, figsize=(7, 2.2 * len(names)), sharex=True)
-        axes = np.atleast_1d(axes)
-        for ax, name in zip(axes, names):
+        fig, columns = _grid(layout, split)
+        for ax, name in zip([ax for axes in columns for ax in axes], names):
             for i, (c, by_name) in enumerate(curves.items()):
                 if name in by_name:
                     ax.plot(t, by_name[name], color=f"C{i}", label=labels[c])
             ax.set_ylabel(name)
-        axes[0].set_title(title)
-        axes[-1].set_xlabel("time (s)")
-        _legend_below(axes[-1], *axes[0].get_legend_handles_labels())
+        _title(fig, columns, split, title)
+        _align(fig, columns, split)
+        _legend_below(columns[0][-1], *columns[0][0].get_legend_handles_labels())
         return _png(fig)
 
 
