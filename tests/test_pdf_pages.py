@@ -121,3 +121,14 @@ def test_a_heading_and_its_introduction_stay_with_the_table_they_introduce(monke
     page = dict(placed)
     assert page["Designs"] == page["What the table shows. " * 7 + "What the table shows."] \
         == [p for what, p in placed if what == "table"][-1] == 2
+
+
+def test_a_section_of_text_only_does_not_follow_the_next_one_to_its_page(monkeypatch):
+    per_page = _rows_on_a_page()
+    doc = d.Document("pages")
+    doc.add(_table(per_page - 16))
+    doc.add(d.Heading("Published"), d.Paragraph("Nothing published."))
+    doc.add(d.Heading("Claims"), d.Paragraph("All hold."), _table(14))  # only on page 2
+    page = dict(_placed(doc, monkeypatch))
+    assert page["Published"] == page["Nothing published."] == 1
+    assert page["Claims"] == page["All hold."] == 2

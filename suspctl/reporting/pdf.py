@@ -227,6 +227,8 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
 
     for b in doc.blocks:
         if isinstance(b, d.Heading):
+            if held and not held[-1].style.name.startswith("Heading"):
+                add()  # a section of a heading and its text only: it ends here
             held.append(Paragraph(escape(b.text), styles[f"Heading{b.level}"]))
         elif isinstance(b, d.Paragraph):
             text = Paragraph(escape(b.text), styles["BodyText"])
