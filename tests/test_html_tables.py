@@ -12,8 +12,9 @@ def test_long_identifiers_break_after_their_separators_only():
     out = str(breakable("runs.passive.sine.heave.rms"))
     assert out == "runs.<wbr>passive.<wbr>sine.<wbr>heave.<wbr>rms"
     assert str(breakable("controllers.entire.gain.0.1")) == (
-        "controllers.<wbr>entire.<wbr>gain.<wbr>0.1")
-    assert str(breakable("ch2_1_entire_hinf")) == "ch2_<wbr>1_<wbr>entire_<wbr>hinf"
+        "controllers.<wbr>entire.<wbr>gain.0.1")
+    assert str(breakable("ch2_1_entire_hinf")) == "ch2_1_<wbr>entire_<wbr>hinf"
+    assert str(breakable("2026-12-16T13:02:19+00:00")) == "2026-12-16T13:02:19+00:00"
     assert str(breakable("short_name 1.25e-05 a.b")) == "short_name 1.25e-05 a.b"
 
 

@@ -17,9 +17,9 @@ _ENV = Environment(loader=PackageLoader("suspctl.reporting", "templates"),
 
 LONG_WORD = 16
 """Words longer than this (characters) may break after their separators."""
-_SEPARATED = re.compile(r"(?<=[/@=,:;_-])(?=\w)|(?<=[^\W\d][.])(?=\w)|(?<=\d[.])(?=[^\W\d])")
-"""After a separator, but not inside a number or an index path (gain.0.1 breaks only
-before its indices)."""
+_SEPARATED = re.compile(r"(?<=[./@=,:;_-])(?=[^\W\d])")
+"""After a separator and before a letter: never inside a number, a date or an index path
+(controllers.entire.gain.0.1 breaks before "entire" and "gain" only)."""
 
 
 def breakable(text) -> Markup:
