@@ -26,6 +26,14 @@ def _rows_on_a_page() -> int:
     return n
 
 
+def _exactly_on_a_page() -> int:
+    """The most rows of :func:`_table` one page holds."""
+    n = _rows_on_a_page() - 10
+    while _pages(_doc(n + 1, lead=False)) == 1:
+        n += 1
+    return n
+
+
 def _doc(rows: int, lead: bool = True) -> d.Document:
     doc = d.Document("pages")
     if lead:
@@ -132,3 +140,12 @@ def test_a_section_of_text_only_does_not_follow_the_next_one_to_its_page(monkeyp
     page = dict(_placed(doc, monkeypatch))
     assert page["Published"] == page["Nothing published."] == 1
     assert page["Claims"] == page["All hold."] == 2
+
+
+def test_a_short_table_without_heading_is_not_split(monkeypatch):
+    per_page = _exactly_on_a_page()
+    doc = d.Document("pages")
+    doc.add(_table(per_page - 5))  # room for the next table's header and a row or two
+    doc.add(_table(8))
+    placed = [p for what, p in _placed(doc, monkeypatch) if what == "table"]
+    assert placed[-1] == 2 and placed.count(1) == 1

@@ -221,7 +221,7 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
             story.append(CondPageBreak(_height(held + lead)))
             story.extend(parts)
         else:
-            story.append(KeepTogether(parts) if len(parts) > 1 else parts[0])
+            story.append(KeepTogether(parts))  # a short table is never split
         story.append(Spacer(1, 4 * mm))
         held = []
 
