@@ -127,6 +127,8 @@ def test_frequency_responses_group_variants(drawn):
     assert entries == N_CONTROLLERS + len(fig.axes) // 2  # controllers + "band" per row
     assert fig.axes[0].get_ylabel().endswith("(m/s²)/(m/s)")
     assert len(fig.axes[0].collections) >= figures.MAX_PER_PANEL // 2  # variant bands
+    # the 4-8 Hz band shaded on the whole range only, not over the whole zoom on it
+    assert len(fig.axes[0].patches) == 1 and len(fig.axes[1].patches) == 0
 
 
 def test_psds(drawn):

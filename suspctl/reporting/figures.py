@@ -323,7 +323,8 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
                         band: list[float], output_label: str, output_unit: str,
                         input_label: str, input_unit: str,
                         title: str = "Frequency response") -> bytes:
-    """σ̄(G(j2πf)) of w → output, the band shaded, with a zoom on the band: one colour
+    """σ̄(G(j2πf)) of w → output, the band shaded, with a zoom on the band (unshaded,
+    so that grey means the band only where it is one of two): one colour
     per controller, its nominal vehicle solid and its variants (keys c@variant) a band of
     its colour from their least to their largest σ̄; at most MAX_PER_PANEL controllers a
     row of axes. A nominal curve that coincides with an earlier one
@@ -357,10 +358,10 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
                     zoom.fill_between(f[in_band], lo[in_band], hi[in_band], color=colour,
                                       alpha=0.18, lw=0)
             if any(len(groups[c]) > 1 for c in drawn):
-                handles.append(plt.Rectangle((0, 0), 1, 1, color="0.5", alpha=0.3))
-                names.append("band: the vehicle variants")
-            for a in (ax, zoom):
-                a.axvspan(*band, color="0.85", zorder=0)
+                handles.append(plt.Rectangle((0, 0), 1, 1, fc="none", ec="0.3", hatch="////",
+                                             lw=0.6))
+                names.append("band (its colour): the vehicle variants")
+            ax.axvspan(*band, color="0.85", zorder=0)  # the zoom is the band: not shaded
             ax.set_ylabel(f"σ̄, w → {output_label} {unit}")
             zoom.legend(handles, names, loc="center left", bbox_to_anchor=(1.02, 0.5),
                         frameon=False)
