@@ -26,7 +26,7 @@ def test_variants_and_copies_are_listed_apart_and_left_out_of_comparisons(small_
     assert _run("run", small_file, "--out", "reports/mine").exit_code == 0
     from suspctl.reporting.index import write_index
 
-    html = write_index(Path("reports")).read_text()
+    html = write_index(Path("reports")).read_text().replace("<wbr>", "")  # as shown
     experiments = html.split("Variants and copies")[0]
     assert experiments.count('href="small/index.html"') == 1
     assert 'href="mine/index.html"' in html

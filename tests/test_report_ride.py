@@ -15,8 +15,10 @@ from suspctl.evaluation.iso2631_comfort import comfort_class
 
 
 def test_ride_figures_and_comfort_class(write_experiment, small_data):
-    small_data["controllers"]["same"] = dict(small_data["controllers"]["active"],
-                                             label="K (2.44) again")
+    active = small_data["controllers"]["active"]
+    near = [active["gain"][0] * 1.002] + active["gain"][1:]  # coincides to the eye only
+    small_data["controllers"]["same"] = dict(active, gain=near, label="K (2.44) nearly")
+    small_data["controllers"]["twin"] = dict(active, label="K (2.44) again")  # identical
     folder = Path(suspctl.run(write_experiment(small_data), out="out"))
     m = json.loads((folder / "metrics.json").read_text())
     figures = {p.name for p in (folder / "figures").iterdir()}
@@ -30,6 +32,8 @@ def test_ride_figures_and_comfort_class(write_experiment, small_data):
     assert html.count("comfort (ISO 2631-1 Annex C)") == 1  # the road's table, not the bump's
     assert f"<td>{comfort_class(a_w)}</td>" in html
     assert "their differences in the next figure" in html
+    # an identical response is said so, not drawn as a figure of zeros
+    assert "K (2.44) again: exactly the response of K (2.44)" in html
 
 
 def test_transmissibility_is_the_stroke_ratio_response(small_data, write_experiment):
