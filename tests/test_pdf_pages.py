@@ -149,3 +149,11 @@ def test_a_short_table_without_heading_is_not_split(monkeypatch):
     doc.add(_table(8))
     placed = [p for what, p in _placed(doc, monkeypatch) if what == "table"]
     assert placed[-1] == 2 and placed.count(1) == 1
+
+
+def test_a_figure_with_a_long_introduction_fits_a_page_of_its_own():
+    intro = pdf.Paragraph("An introduction of many words. " * 160)  # about 0.4 of a page
+    fig = pdf._Figure([pdf.Paragraph("A heading"), intro], _image(), pdf.Paragraph("a caption"))
+    page = pdf._FRAME[1]
+    fig.full = (page, 0.9 * page)  # less than 70 % of it fits below the introduction
+    assert fig.wrap(500, page)[1] <= page

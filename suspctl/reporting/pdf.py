@@ -157,7 +157,8 @@ def _water_level(widths: list[float], total: float) -> float:
 
 SHRINK = 0.7
 """The smallest scale a figure takes to fit the room left on a page (below it, the figure
-starts the next page at full size)."""
+starts the next page at full size; on a page of its own, with a long introduction before
+it, it takes what the page leaves)."""
 
 
 class _Figure(Flowable):
@@ -177,7 +178,8 @@ class _Figure(Flowable):
         heights = [f.wrap(aW, aH)[1] + f.getSpaceBefore() + f.getSpaceAfter()
                    for f in self._text()]
         room, (w, h) = aH - sum(heights), self.full
-        scale = 1.0 if h <= room or room < SHRINK * h else room / h
+        fresh = aH >= _FRAME[1] - 1  # a whole page: moving on would not give more room
+        scale = 1.0 if h <= room or (room < SHRINK * h and not fresh) else max(room, 1) / h
         self.image.drawWidth, self.image.drawHeight = w * scale, h * scale
         self.width, self.height = aW, sum(heights) + h * scale
         return self.width, self.height
