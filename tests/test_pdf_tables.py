@@ -64,3 +64,19 @@ def test_a_number_is_never_broken_at_its_decimal_point(font):
     lines = pdf._fitted("controllers.entire.gain.0.1", _width("controllers.", font) + 1,
                         font).split("<br/>")
     assert "0.1" in lines[-1] and not any(x.endswith("0.") for x in lines)
+
+
+def test_identifiers_claim_only_their_widest_part_so_numbers_and_words_stay_whole(font):
+    """A wide table of designs (12 columns): the identifier column gives way, so no
+    header word ("guaranteed") nor number ("-3.7788e+05,") is cut."""
+    header = ["controller", "type", "status", "γ guaranteed", "gain K", "stable",
+              "max Re(pole) (1/s)", "‖T‖∞", "rel. diff", "band ‖T‖∞", "‖T‖2",
+              "achieved ≤ γ (norm γ bounds)"]
+    row = ["Controller I (finite frequency)", "entire_frequency_slack_hinf", "optimal",
+           "2.442", "[-3.7788e+05, -3.7774e+05, -1.8181e+05, -885.34]", "yes", "-0.5329",
+           "8.083", "1.2e-14", "2.275", "35.32", "yes (band)"]
+    widths = pdf._widths(d.Table(header, [row]), font, 510.0)
+    assert sum(widths) <= 510.0 + 1e-6
+    assert "<br/>" not in pdf._fitted("guaranteed", widths[3] - pdf._PADDING, font + "-Bold")
+    assert "<br/>" not in pdf._fitted("-3.7788e+05,", widths[4] - pdf._PADDING, font)
+    assert pdf._fitted("-885.34", 5.0, font) == "-885.34"  # no break after a sign

@@ -62,10 +62,11 @@ WIDEST_WORD = 0.22
 """The largest share of the page a column claims for its longest word."""
 
 _AFTER_PATH_SEPARATOR = re.compile(r"(?<=[/@=,:;])|(?<=[^\W\d]\.)|(?<=\d\.)(?=[^\W\d])")
-_AFTER_NAME_SEPARATOR = re.compile(r"(?<=[_-])")
+_AFTER_NAME_SEPARATOR = re.compile(r"(?<=_)|(?<=[^\W\d]-)(?=[^\W\d])")
 """Where an identifier may break: after the separators of a path (controllers.|k244.|
 gamma; never at a number's decimal point, gain.|0.1), and inside a part too long for the
-column after those of a name (ch2_1_|entire_|hinf)."""
+column after those of a name (ch2_1_|entire_|hinf; a hyphen only between letters, never
+the sign of a number)."""
 _SPARE = 0.01
 """pt: a word exactly as wide as its column's room fits (the widths are its own sums)."""
 
@@ -113,10 +114,14 @@ def _widths(table: d.Table, font: str, width: float) -> list[float]:
     and the room left is shared in proportion to what each still
     lacks."""
     def measure(text: str, bold: bool = False) -> tuple[float, float]:
+        """The text's width on one line, and its widest piece that cannot break: a word,
+        or of an identifier its widest part between separators (it breaks there)."""
         f = font + ("-Bold" if bold else "")
-        words = [pdfmetrics.stringWidth(w, f, _CELL_SIZE)
-                 for w in re.split(r"[ \t\n]+", text)]
-        return pdfmetrics.stringWidth(text, f, _CELL_SIZE), max(words, default=0.0)
+        pieces = [pdfmetrics.stringWidth(x, f, _CELL_SIZE)
+                  for w in re.split(r"[ \t\n]+", text)
+                  for part in _AFTER_PATH_SEPARATOR.split(w)
+                  for x in _AFTER_NAME_SEPARATOR.split(part)]
+        return pdfmetrics.stringWidth(text, f, _CELL_SIZE), max(pieces, default=0.0)
 
     cells = [[measure(str(h), True) for h in table.header]]
     cells += [[measure(str(c)) for c in row] for row in table.rows]
