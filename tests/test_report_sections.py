@@ -15,6 +15,10 @@ def test_no_empty_appendix_and_statuses_in_words(small_file):
     assert "Appendix" not in html
     assert "not applicable" in html and "not_applicable" not in html
     assert "<caption>Provenance</caption>" not in html and "<h2>Provenance</h2>" in html
+    # the gain in a table of its own, not a column squeezed among the designs' twelve
+    designs = html.split("<caption>Designs</caption>")[1].split("</table>")[0]
+    gains = html.split("<caption>Gains</caption>")[1].split("</table>")[0]
+    assert "gain K" not in designs and "[10098, 49655, -1896, 909]" in gains
 
 
 def test_an_lmi_design_has_its_appendix(small_file, small_data, write_experiment):

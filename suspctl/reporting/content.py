@@ -103,17 +103,26 @@ def _check_text(check) -> str:
             + ("" if check.holds else " (fails)"))
 
 
+def _gain_rows(evaluation, labels: dict[str, str]) -> list[list[str]]:
+    """Each controller's gain K (its first row), or its law's structure; a table of its
+    own, as a half car's gain of 16 entries does not fit a column of the designs'."""
+    rows = []
+    for name, c in evaluation.controllers.items():
+        gain = c.gain
+        if gain is not None:
+            rows.append([labels[name], "[" + ", ".join(
+                fmt(g, 5) for g in (gain[0] if hasattr(gain[0], "__len__") else gain)) + "]"])
+        elif c.structure is not None:
+            rows.append([labels[name], c.structure])
+    return rows
+
+
 def _design_rows(evaluation, labels: dict[str, str]) -> list[list[str]]:
     rows = []
     for name, c in evaluation.controllers.items():
         cert = c.certificate
-        gain = c.gain
-        gain_text = "—" if gain is None else "[" + ", ".join(
-            fmt(g, 5) for g in (gain[0] if hasattr(gain[0], "__len__") else gain)) + "]"
-        if gain is None and c.structure is not None:
-            gain_text = c.structure
         rows.append([
-            labels[name], c.type, c.status.value.replace("_", " "), fmt(c.gamma), gain_text,
+            labels[name], c.type, c.status.value.replace("_", " "), fmt(c.gamma),
             fmt(cert.stable), fmt(cert.max_real_part),
             fmt((cert.hinf or {}).get("slicot")), fmt((cert.hinf or {}).get("rel_diff"), 2),
             fmt((cert.band_hinf or {}).get("sweep")), fmt((cert.h2 or {}).get("gramian")),
@@ -255,10 +264,13 @@ def experiment_document(experiment, evaluation, metrics: dict,
                       "a refined frequency sweep; 'rel. diff' is their relative difference), "
                       "the band-limited norm over the evaluation band, and the H2 norm from "
                       "the Gramian. The LMI blocks and searches are in the appendix."))
-    doc.add(Table(["controller", "type", "status", "γ guaranteed", "gain K", "stable",
+    doc.add(Table(["controller", "type", "status", "γ guaranteed", "stable",
                    "max Re(pole) (1/s)", "‖T‖∞", "rel. diff", "band ‖T‖∞", "‖T‖2",
                    "achieved ≤ γ (norm γ bounds)"],
                   _design_rows(evaluation, labels), "Designs"))
+    gains = _gain_rows(evaluation, labels)
+    if gains:
+        doc.add(Table(["controller", "gain K (u = Kx, first row) or law"], gains, "Gains"))
     doc.add(Table(["controller", "signal", "max peak ratio over inputs"],
                   [[labels[n], s, fmt(r)] for n, c in evaluation.controllers.items()
                    for s, r in (c.certificate.simulated_peak_ratios or {}).items()],
