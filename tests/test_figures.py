@@ -76,6 +76,46 @@ def test_time_responses(drawn):
     assert len(legend.get_texts()) == N_CONTROLLERS  # one entry a controller
 
 
+def test_many_signal_groups_go_in_two_columns_of_panels(drawn):
+    """A full car's ten signal groups: two columns of five panels, each with its unit, the
+    figure about as wide as tall (readable at a page's width), every axis labelled."""
+    meta = {f"acc{i}": Signal(f"acc{i}", f"a{i}", "m/s²", Kind.BODY_ACCELERATION)
+            for i in range(7)}
+    meta.update({f"stroke{j}": Signal(f"stroke{j}", f"Δy{j}", "m", Kind.STROKE, 0.1)
+                 for j in range(4)})
+    meta.update({f"force{j}": Signal(f"force{j}", f"u{j}", "N", Kind.FORCE, 1000.0)
+                 for j in range(4)})  # 7 + 2 groups: an odd count
+    run = {n: np.sin(T + k) for k, n in enumerate(meta)}
+    figures.time_responses(T, {"c0": run, "c1": run}, LABELS, meta, "Responses")
+    (fig,) = drawn
+    _check(fig)
+    assert len(fig.axes) == 9
+    columns = {round(a.get_position().x0, 2) for a in fig.axes}
+    assert len(columns) == 2
+    assert all(a.get_ylabel() for a in fig.axes)
+    width, height = fig.get_size_inches()
+    assert 0.7 < width / height < 1.6
+    bottoms = [min(fig.axes, key=lambda a: a.get_position().y0 if round(
+        a.get_position().x0, 2) == x else 9) for x in columns]
+    assert all(a.get_xlabel() == "time (s)" for a in bottoms)
+    # their differences, where two controllers coincide, the same way
+    near = {n: x + 1e-4 * np.sin(40 * T) for n, x in run.items()}
+    figures.differences(T, {"c0": run, "c1": near}, LABELS, meta, "Differences",
+                        [(p, "c1", "c0") for p in range(9)])
+    fig = drawn[-1]
+    _check(fig)
+    assert len(fig.axes) == 9 and len({round(a.get_position().x0, 2) for a in fig.axes}) == 2
+    assert all(a.get_ylabel().startswith("Δ ") for a in fig.axes)
+
+
+def test_many_law_signals_go_in_two_columns(drawn):
+    curves = {c: {f"state {k} (m)": np.sin(T + k) for k in range(8)} for c in CONTROLLERS[:2]}
+    figures.states(T, curves, LABELS, "Signals")
+    (fig,) = drawn
+    _check(fig)
+    assert len(fig.axes) == 8 and len({round(a.get_position().x0, 2) for a in fig.axes}) == 2
+
+
 def test_frequency_responses_group_variants(drawn):
     f = np.logspace(-1, 2, 200)
     sigma = {k: np.abs(np.sin(f + i)) + 1 for i, k in enumerate(
@@ -87,6 +127,8 @@ def test_frequency_responses_group_variants(drawn):
     assert entries == N_CONTROLLERS + len(fig.axes) // 2  # controllers + "band" per row
     assert fig.axes[0].get_ylabel().endswith("(m/s²)/(m/s)")
     assert len(fig.axes[0].collections) >= figures.MAX_PER_PANEL // 2  # variant bands
+    # the 4-8 Hz band shaded on the whole range only, not over the whole zoom on it
+    assert len(fig.axes[0].patches) == 1 and len(fig.axes[1].patches) == 0
 
 
 def test_psds(drawn):
@@ -118,6 +160,15 @@ def test_coinciding_responses_get_a_figure_of_their_differences(drawn):
     assert body.get_ylabel() == "Δ z̈s (m/s²)"
     (legend,) = fig.legends
     assert [t.get_text() for t in legend.get_texts()] == ["controller c2 − controller c0"]
+
+
+def test_identical_responses_are_told_apart_from_coinciding_ones():
+    base = _response(0)
+    near = {n: x + 0.001 * np.sin(40 * T) for n, x in base.items()}
+    runs = {"c0": base, "c1": {n: x.copy() for n, x in base.items()}, "c2": near}
+    pairs = figures.coinciding_pairs(T, runs, META)
+    assert {(c, ref) for _, c, ref in pairs} == {("c1", "c0"), ("c2", "c0")}
+    assert figures.identical(runs, META, pairs) == [("c1", "c0")]
 
 
 def test_distinct_responses_have_no_differences():

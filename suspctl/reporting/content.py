@@ -103,17 +103,26 @@ def _check_text(check) -> str:
             + ("" if check.holds else " (fails)"))
 
 
+def _gain_rows(evaluation, labels: dict[str, str]) -> list[list[str]]:
+    """Each controller's gain K (its first row), or its law's structure; a table of its
+    own, as a half car's gain of 16 entries does not fit a column of the designs'."""
+    rows = []
+    for name, c in evaluation.controllers.items():
+        gain = c.gain
+        if gain is not None:
+            rows.append([labels[name], "[" + ", ".join(
+                fmt(g, 5) for g in (gain[0] if hasattr(gain[0], "__len__") else gain)) + "]"])
+        elif c.structure is not None:
+            rows.append([labels[name], c.structure])
+    return rows
+
+
 def _design_rows(evaluation, labels: dict[str, str]) -> list[list[str]]:
     rows = []
     for name, c in evaluation.controllers.items():
         cert = c.certificate
-        gain = c.gain
-        gain_text = "—" if gain is None else "[" + ", ".join(
-            fmt(g, 5) for g in (gain[0] if hasattr(gain[0], "__len__") else gain)) + "]"
-        if gain is None and c.structure is not None:
-            gain_text = c.structure
         rows.append([
-            labels[name], c.type, c.status.value, fmt(c.gamma), gain_text,
+            labels[name], c.type, c.status.value.replace("_", " "), fmt(c.gamma),
             fmt(cert.stable), fmt(cert.max_real_part),
             fmt((cert.hinf or {}).get("slicot")), fmt((cert.hinf or {}).get("rel_diff"), 2),
             fmt((cert.band_hinf or {}).get("sweep")), fmt((cert.h2 or {}).get("gramian")),
@@ -255,30 +264,31 @@ def experiment_document(experiment, evaluation, metrics: dict,
                       "a refined frequency sweep; 'rel. diff' is their relative difference), "
                       "the band-limited norm over the evaluation band, and the H2 norm from "
                       "the Gramian. The LMI blocks and searches are in the appendix."))
-    doc.add(Table(["controller", "type", "status", "γ guaranteed", "gain K", "stable",
+    doc.add(Table(["controller", "type", "status", "γ guaranteed", "stable",
                    "max Re(pole) (1/s)", "‖T‖∞", "rel. diff", "band ‖T‖∞", "‖T‖2",
                    "achieved ≤ γ (norm γ bounds)"],
                   _design_rows(evaluation, labels), "Designs"))
+    gains = _gain_rows(evaluation, labels)
+    if gains:
+        doc.add(Table(["controller", "gain K (u = Kx, first row) or law"], gains, "Gains"))
     doc.add(Table(["controller", "signal", "max peak ratio over inputs"],
                   [[labels[n], s, fmt(r)] for n, c in evaluation.controllers.items()
                    for s, r in (c.certificate.simulated_peak_ratios or {}).items()],
                   "Constraint ratios seen in simulation (below 1: constraint met)"))
 
-    doc.add(Heading("Appendix: certificate detail"))
-    doc.add(*_lmi_tables(evaluation, labels))
-    for n, c in evaluation.controllers.items():
-        for t in c.tables:
-            doc.add(Table(t.header, [[fmt(x) for x in row] for row in t.rows],
-                          f"{labels[n]}: {t.caption}"))
+    appendix = _lmi_tables(evaluation, labels) + [
+        Table(t.header, [[fmt(x) for x in row] for row in t.rows], f"{labels[n]}: {t.caption}")
+        for n, c in evaluation.controllers.items() for t in c.tables]
     details = _details(e, evaluation, labels)
     if details:
-        doc.add(Heading("Actuators in the loop", 3))
-        doc.add(*details)
+        appendix += [Heading("Actuators in the loop", 3), *details]
+    if appendix:  # a passive car has no certificate detail: no empty appendix
+        doc.add(Heading("Appendix: certificate detail"), *appendix)
 
     doc.add(Heading("Provenance"))
     prov = metrics["provenance"]
     doc.add(Table(["item", "value"], [[k, fmt(v)] for k, v in prov.items() if k != "packages"]
-                  + [[f"{k} version", v] for k, v in prov["packages"].items()], "Provenance"))
+                  + [[f"{k} version", v] for k, v in prov["packages"].items()]))
     times = [[labels[n], f"{c.lmi.solve_time:.3g}"] for n, c in evaluation.controllers.items()
              if c.lmi is not None]
     if times:

@@ -125,12 +125,6 @@ def _group(run: dict[str, np.ndarray], names: list[str], meta: dict[str, Signal]
     return np.stack([run[n] / meta[n].limit if ratio else run[n] for n in names])
 
 
-def _group(run: dict[str, np.ndarray], names: list[str], meta: dict[str, Signal],
-           ratio: bool) -> np.ndarray:
-    """The panel's signals of one run, corners × samples, as ratios to their limits or not."""
-    return np.stack([run[n] / meta[n].limit if ratio else run[n] for n in names])
-
-
 def _quantity(names: list[str], meta: dict[str, Signal], ratio: bool) -> str:
     """A panel's y label: "z̈s (m/s²)", "stroke / limit (–)"."""
     first = meta[names[0]]
@@ -138,20 +132,66 @@ def _quantity(names: list[str], meta: dict[str, Signal], ratio: bool) -> str:
     return f"{symbol} / limit (–)" if ratio else f"{symbol} ({first.unit})"
 
 
+PANEL_ROWS = 6
+"""The most panels one column of a response figure stacks: a record with more signal
+groups (the half and the full car) is drawn in two columns of panels, so the figure keeps
+the proportions of a page and stays readable when it is scaled to one."""
+
+
+def _layout(panels: list[list[str]], controllers: list[str]
+            ) -> tuple[list[tuple[list[str], list[list[str]]]], bool]:
+    """The columns of a response figure, each (controllers, panels), and whether they
+    split the panels (then no row shares a quantity): controllers beyond MAX_PER_PANEL
+    in columns of all the panels, else more than PANEL_ROWS panels in two columns."""
+    chunks = _chunks(controllers)
+    if len(chunks) > 1 or len(panels) <= PANEL_ROWS:
+        return [(drawn, panels) for drawn in chunks], False
+    half = -(-len(panels) // 2)
+    return [(chunks[0], panels[:half]), (chunks[0], panels[half:])], True
+
+
+def _grid(layout: list[tuple[list[str], list]], split: bool) -> tuple:
+    """A figure of stacked panels sharing the time axis, one column per entry of
+    ``layout`` (:func:`_layout`), and each column's axes (the shorter column of a split
+    without the rest), its last with the time ticks and label."""
+    rows = max(len(panels) for _, panels in layout)
+    fig, grid = plt.subplots(rows, len(layout), sharex=True, sharey=False if split else "row",
+                             figsize=(7 * len(layout) ** 0.5, 1.9 * rows), squeeze=False)
+    columns = []
+    for col, (_, panels) in enumerate(layout):
+        for ax in grid[len(panels):, col]:
+            ax.remove()
+        axes = list(grid[:len(panels), col])
+        axes[-1].set_xlabel("time (s)")
+        axes[-1].xaxis.set_tick_params(labelbottom=True)
+        columns.append(axes)
+    return fig, columns
+
+
+def _title(fig, columns: list, split: bool, title: str) -> None:
+    """Above a split figure's two columns, else above its first panel."""
+    if split:
+        fig.suptitle(title, fontsize=plt.rcParams["axes.titlesize"])
+    else:
+        columns[0][0].set_title(title)
+
+
+def _align(fig, columns: list, split: bool) -> None:
+    for axes in (columns if split else columns[:1]):
+        fig.align_ylabels(axes)
+
+
 def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                    labels: dict[str, str], meta: dict[str, Signal], title: str) -> bytes:
     """One panel per signal group, one colour per controller, one line style per corner;
-    more than MAX_PER_PANEL controllers in columns of panels. The controllers' legend
-    under the figure, each panel's corners beside it."""
-    panels = _panels(meta)
-    columns = _chunks(list(runs))
+    more than MAX_PER_PANEL controllers in columns of panels, more than PANEL_ROWS
+    panels in two columns. The controllers' legend under the figure, each panel's
+    corners beside it."""
+    layout, split = _layout(_panels(meta), list(runs))
     with plt.rc_context(_STYLE):
-        fig, grid = plt.subplots(len(panels), len(columns), sharex=True, sharey="row",
-                                 figsize=(7 * len(columns) ** 0.5, 1.9 * len(panels)),
-                                 squeeze=False)
+        fig, columns = _grid(layout, split)
         handles = {}
-        for col, drawn in enumerate(columns):
-            axes = grid[:, col]
+        for col, ((drawn, panels), axes) in enumerate(zip(layout, columns)):
             for ax, names in zip(axes, panels):
                 ratio = as_ratios([meta[n] for n in names])
                 curves = []
@@ -166,16 +206,17 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                 if ratio:
                     for lim in (-1, 1):
                         ax.axhline(lim, color="k", ls="--", lw=0.8)
-                if col == 0:
+                if col == 0 or split:
                     ax.set_ylabel(_quantity(names, meta, ratio))
-                if len(names) > 1 and col == len(columns) - 1:
+                if len(names) > 1 and (split or col == len(layout) - 1):
                     _corner_legend(ax, [meta[n].label for n in names])
-            axes[-1].set_xlabel("time (s)")
-            axes[0].set_title(title if len(columns) == 1 else
-                              f"{title}: " + ", ".join(labels[c] for c in drawn), fontsize=8
-                              if len(columns) > 1 else None)
-        fig.align_ylabels(grid[:, 0])
-        _legend_below(grid[-1, 0], list(handles.values()), [labels[c] for c in handles])
+            if len(layout) > 1 and not split:
+                axes[0].set_title(f"{title}: " + ", ".join(labels[c] for c in drawn),
+                                  fontsize=8)
+        if len(layout) == 1 or split:
+            _title(fig, columns, split, title)
+        _align(fig, columns, split)
+        _legend_below(columns[0][-1], list(handles.values()), [labels[c] for c in handles])
         return _png(fig)
 
 
@@ -202,6 +243,16 @@ def coinciding_pairs(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
     return out
 
 
+def identical(runs: dict[str, dict[str, np.ndarray]], meta: dict[str, Signal],
+              pairs: list[tuple[int, str, str]]) -> list[tuple[str, str]]:
+    """The (controller, the one it lies on) of ``pairs`` whose every drawn signal equals
+    the other's sample for sample (a saturation never reached): a figure of their
+    differences would be zeros, so a caption says it instead."""
+    names = [n for group in _panels(meta) for n in group]
+    return [(c, ref) for c, ref in dict.fromkeys((c, ref) for _, c, ref in pairs)
+            if all(np.array_equal(runs[c][n], runs[ref][n]) for n in names)]
+
+
 def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                 labels: dict[str, str], meta: dict[str, Signal], title: str,
                 pairs: list[tuple[int, str, str]]) -> bytes:
@@ -211,11 +262,11 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
     panels = _panels(meta)
     shown = sorted({p for p, _, _ in pairs})
     order = list(dict.fromkeys((c, ref) for _, c, ref in pairs))
+    layout, split = _layout([panels[p] for p in shown], ["differences"])
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(len(shown), 1, sharex=True, squeeze=False,
-                                 figsize=(7, 1.9 * len(shown)))
+        fig, columns = _grid(layout, split)
         handles = {}
-        for ax, p in zip(axes[:, 0], shown):
+        for ax, p in zip([ax for axes in columns for ax in axes], shown):
             names = panels[p]
             ratio = as_ratios([meta[n] for n in names])
             curves = []
@@ -234,10 +285,9 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
             ax.set_ylabel("Δ " + _quantity(names, meta, ratio))
             if len(names) > 1:
                 _corner_legend(ax, [meta[n].label for n in names])
-        axes[0, 0].set_title(title)
-        axes[-1, 0].set_xlabel("time (s)")
-        fig.align_ylabels(axes[:, 0])
-        _legend_below(axes[-1, 0], list(handles.values()),
+        _title(fig, columns, split, title)
+        _align(fig, columns, split)
+        _legend_below(columns[0][-1], list(handles.values()),
                       [f"{labels[c]} − {labels[ref]}" for c, ref in handles], columns=1)
         return _png(fig)
 
@@ -247,17 +297,17 @@ def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict
     """Internal states of actuators over time (the capacitor voltage of Sect. 8.3): one
     panel per state, one line per controller."""
     names = list(dict.fromkeys(n for by_name in curves.values() for n in by_name))
+    layout, split = _layout([[n] for n in names], ["states"])
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(len(names), 1, figsize=(7, 2.2 * len(names)), sharex=True)
-        axes = np.atleast_1d(axes)
-        for ax, name in zip(axes, names):
+        fig, columns = _grid(layout, split)
+        for ax, name in zip([ax for axes in columns for ax in axes], names):
             for i, (c, by_name) in enumerate(curves.items()):
                 if name in by_name:
                     ax.plot(t, by_name[name], color=f"C{i}", label=labels[c])
             ax.set_ylabel(name)
-        axes[0].set_title(title)
-        axes[-1].set_xlabel("time (s)")
-        _legend_below(axes[-1], *axes[0].get_legend_handles_labels())
+        _title(fig, columns, split, title)
+        _align(fig, columns, split)
+        _legend_below(columns[0][-1], *columns[0][0].get_legend_handles_labels())
         return _png(fig)
 
 
@@ -273,7 +323,8 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
                         band: list[float], output_label: str, output_unit: str,
                         input_label: str, input_unit: str,
                         title: str = "Frequency response") -> bytes:
-    """σ̄(G(j2πf)) of w → output, the band shaded, with a zoom on the band: one colour
+    """σ̄(G(j2πf)) of w → output, the band shaded, with a zoom on the band (unshaded,
+    so that grey means the band only where it is one of two): one colour
     per controller, its nominal vehicle solid and its variants (keys c@variant) a band of
     its colour from their least to their largest σ̄; at most MAX_PER_PANEL controllers a
     row of axes. A nominal curve that coincides with an earlier one
@@ -307,10 +358,10 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
                     zoom.fill_between(f[in_band], lo[in_band], hi[in_band], color=colour,
                                       alpha=0.18, lw=0)
             if any(len(groups[c]) > 1 for c in drawn):
-                handles.append(plt.Rectangle((0, 0), 1, 1, color="0.5", alpha=0.3))
-                names.append("band: the vehicle variants")
-            for a in (ax, zoom):
-                a.axvspan(*band, color="0.85", zorder=0)
+                handles.append(plt.Rectangle((0, 0), 1, 1, fc="none", ec="0.3", hatch="////",
+                                             lw=0.6))
+                names.append("band (its colour): the vehicle variants")
+            ax.axvspan(*band, color="0.85", zorder=0)  # the zoom is the band: not shaded
             ax.set_ylabel(f"σ̄, w → {output_label} {unit}")
             zoom.legend(handles, names, loc="center left", bbox_to_anchor=(1.02, 0.5),
                         frameon=False)

@@ -17,8 +17,10 @@ from reportlab.lib.styles import getSampleStyleSheet
 from reportlab.lib.units import mm
 from reportlab.pdfbase import pdfmetrics
 from reportlab.pdfbase.ttfonts import TTFont
-from reportlab.platypus import (Image, KeepTogether, ListFlowable, ListItem, Paragraph,
-                                SimpleDocTemplate, Spacer, Table, TableStyle)
+from reportlab.pdfgen.canvas import Canvas
+from reportlab.platypus import (CondPageBreak, Flowable, Image, KeepTogether, ListFlowable,
+                                ListItem, Paragraph, SimpleDocTemplate, Spacer, Table,
+                                TableStyle)
 
 from suspctl.reporting import document as d
 
@@ -26,6 +28,23 @@ _FONT = "DejaVuSans"
 _CELL_SIZE = 6.5
 _PADDING = 13.0
 """Left plus right padding of a table cell (pt: reportlab's 6 each) and a point to spare."""
+_MARGIN = 15 * mm
+_FRAME = (A4[0] - 2 * _MARGIN - 12, A4[1] - 2 * _MARGIN - 12)
+"""The width and height a page's text frame holds (pt; reportlab pads a frame by 6)."""
+RUNS_ON = 1 / 3
+"""A table or text taller than this share of a page runs on from where it is, only its
+start kept with its headings; a shorter one (and a figure) moves whole to the next page
+when it does not fit."""
+LEAD_ROWS = 3
+"""The rows of a table that run on kept on the page of its heading and header."""
+
+
+def _height(flowables: list) -> float:
+    """The height ``flowables`` take in a page's frame, with the space around each
+    (measured on a canvas of their own: a list needs one to wrap)."""
+    canvas = Canvas(io.BytesIO())
+    return sum(f.wrapOn(canvas, *_FRAME)[1] + f.getSpaceBefore() + f.getSpaceAfter()
+               for f in flowables)
 
 
 def _register_font() -> str:
@@ -42,11 +61,14 @@ def _register_font() -> str:
 WIDEST_WORD = 0.22
 """The largest share of the page a column claims for its longest word."""
 
-_AFTER_PATH_SEPARATOR = re.compile(r"(?<=[./@=,:;])")
-_AFTER_NAME_SEPARATOR = re.compile(r"(?<=[_-])")
+_AFTER_PATH_SEPARATOR = re.compile(r"(?<=[/@=,:;])|(?<=[^\W\d]\.)|(?<=\d\.)(?=[^\W\d])")
+_AFTER_NAME_SEPARATOR = re.compile(r"(?<=_)|(?<=[^\W\d]-)(?=[^\W\d])")
 """Where an identifier may break: after the separators of a path (controllers.|k244.|
-gamma), and inside a part too long for the column after those of a name
-(ch2_1_|entire_|hinf)."""
+gamma; never at a number's decimal point, gain.|0.1), and inside a part too long for the
+column after those of a name (ch2_1_|entire_|hinf; a hyphen only between letters, never
+the sign of a number)."""
+_SPARE = 0.01
+"""pt: a word exactly as wide as its column's room fits (the widths are its own sums)."""
 
 
 def _fitted(text: str, room: float, font: str) -> str:
@@ -57,16 +79,17 @@ def _fitted(text: str, room: float, font: str) -> str:
     a separator still too wide is left to that cut."""
     out = []
     for word in re.split(r"(\s+)", text):
-        if pdfmetrics.stringWidth(word, font, _CELL_SIZE) <= room:
+        if pdfmetrics.stringWidth(word, font, _CELL_SIZE) <= room + _SPARE:
             out.append(escape(word))
             continue
         pieces = []
         for part in _AFTER_PATH_SEPARATOR.split(word):
-            fits = pdfmetrics.stringWidth(part, font, _CELL_SIZE) <= room
+            fits = pdfmetrics.stringWidth(part, font, _CELL_SIZE) <= room + _SPARE
             pieces += [part] if fits else _AFTER_NAME_SEPARATOR.split(part)
         lines = [""]
         for piece in pieces:
-            if lines[-1] and pdfmetrics.stringWidth(lines[-1] + piece, font, _CELL_SIZE) > room:
+            if lines[-1] and pdfmetrics.stringWidth(lines[-1] + piece, font,
+                                                    _CELL_SIZE) > room + _SPARE:
                 lines.append("")
             lines[-1] += piece
         out.append("<br/>".join(escape(line) for line in lines))
@@ -91,10 +114,14 @@ def _widths(table: d.Table, font: str, width: float) -> list[float]:
     and the room left is shared in proportion to what each still
     lacks."""
     def measure(text: str, bold: bool = False) -> tuple[float, float]:
+        """The text's width on one line, and its widest piece that cannot break: a word,
+        or of an identifier its widest part between separators (it breaks there)."""
         f = font + ("-Bold" if bold else "")
-        words = [pdfmetrics.stringWidth(w, f, _CELL_SIZE)
-                 for w in re.split(r"[ \t\n]+", text)]
-        return pdfmetrics.stringWidth(text, f, _CELL_SIZE), max(words, default=0.0)
+        pieces = [pdfmetrics.stringWidth(x, f, _CELL_SIZE)
+                  for w in re.split(r"[ \t\n]+", text)
+                  for part in _AFTER_PATH_SEPARATOR.split(w)
+                  for x in _AFTER_NAME_SEPARATOR.split(part)]
+        return pdfmetrics.stringWidth(text, f, _CELL_SIZE), max(pieces, default=0.0)
 
     cells = [[measure(str(h), True) for h in table.header]]
     cells += [[measure(str(c)) for c in row] for row in table.rows]
@@ -111,6 +138,18 @@ def _widths(table: d.Table, font: str, width: float) -> list[float]:
     return [m + room * x / sum(lacking) for m, x in zip(least, lacking)]
 
 
+CAPTION_SHARE = 0.6
+"""The share of the page a narrow table widens to, at most, for its caption."""
+
+
+def _room_for_caption(widths: list[float], caption: float, page: float) -> list[float]:
+    """Column widths widened in proportion so that the table's caption (``caption`` pt
+    on one line) is not squeezed into a column of a few words a line (a two-column
+    table under a sentence); at most CAPTION_SHARE of the ``page``."""
+    target, total = min(caption, CAPTION_SHARE * page), sum(widths)
+    return widths if total >= target else [w * target / total for w in widths]
+
+
 def _water_level(widths: list[float], total: float) -> float:
     """The width c at which min(w, c) summed over the columns is ``total``."""
     ordered = sorted(widths)
@@ -119,6 +158,50 @@ def _water_level(widths: list[float], total: float) -> float:
         if sum(ordered[:i]) + rest * w >= total:
             return (total - sum(ordered[:i])) / rest
     return ordered[-1]
+
+
+SHRINK = 0.7
+"""The smallest scale a figure takes to fit the room left on a page (below it, the figure
+starts the next page at full size; on a page of its own, with a long introduction before
+it, it takes what the page leaves)."""
+
+
+class _Figure(Flowable):
+    """A figure with the headings before it and its caption, as one block that shrinks
+    (to SHRINK of its size at least) into the room left on a page rather than move to the
+    next and leave this one mostly blank."""
+
+    def __init__(self, headings: list, image: Image, caption: Paragraph):
+        super().__init__()
+        self.headings, self.image, self.caption = headings, image, caption
+        self.full = (image.drawWidth, image.drawHeight)
+
+    def _text(self):
+        return [*self.headings, self.caption]
+
+    def wrap(self, aW, aH):
+        heights = [f.wrap(aW, aH)[1] + f.getSpaceBefore() + f.getSpaceAfter()
+                   for f in self._text()]
+        room, (w, h) = aH - sum(heights), self.full
+        fresh = aH >= _FRAME[1] - 1  # a whole page: moving on would not give more room
+        scale = 1.0 if h <= room or (room < SHRINK * h and not fresh) else max(room, 1) / h
+        self.image.drawWidth, self.image.drawHeight = w * scale, h * scale
+        self.width, self.height = aW, sum(heights) + h * scale
+        return self.width, self.height
+
+    def split(self, aW, aH):
+        return []  # never apart: the whole block starts the next page
+
+    def draw(self):
+        y = self.height
+        for f in self.headings:
+            y -= f.getSpaceBefore() + f.height
+            f.drawOn(self.canv, 0, y)
+            y -= f.getSpaceAfter()
+        y -= self.image.drawHeight
+        self.image.drawOn(self.canv, 0, y)
+        self.caption.drawOn(self.canv, 0, y - self.caption.getSpaceBefore()
+                            - self.caption.height)
 
 
 def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
@@ -131,28 +214,40 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
     caption = styles["Italic"].clone("caption")
     cell = styles["BodyText"].clone("cell", fontSize=_CELL_SIZE, leading=8, splitLongWords=1)
     head = cell.clone("head", fontName=font + "-Bold")
-    width = A4[0] - 30 * mm
+    width = A4[0] - 2 * _MARGIN
     story = [Paragraph(escape(doc.title), styles["Title"])]
     held: list = []  # headings waiting for what follows them
 
-    def add(*flowables) -> None:
-        """Flowables of one block, on one page with the headings before it (a block
-        taller than a page starts right after them and runs on)."""
+    def add(*flowables, lead: list | None = None) -> None:
+        """Flowables of one block, on one page with the headings before it; a block that
+        runs on (a table or text taller than RUNS_ON of a page) starts right after them
+        when ``lead`` (its first rows) fits there, so no page is left mostly blank."""
         nonlocal held
         parts = held + list(flowables)
-        story.append(KeepTogether(parts) if len(parts) > 1 else parts[0])
+        if lead is not None and _height(list(flowables)) > RUNS_ON * _FRAME[1]:
+            story.append(CondPageBreak(_height(held + lead)))
+            story.extend(parts)
+        else:
+            story.append(KeepTogether(parts))  # a short table is never split
         story.append(Spacer(1, 4 * mm))
         held = []
 
     for b in doc.blocks:
         if isinstance(b, d.Heading):
+            if held and not held[-1].style.name.startswith("Heading"):
+                add()  # a section of a heading and its text only: it ends here
             held.append(Paragraph(escape(b.text), styles[f"Heading{b.level}"]))
         elif isinstance(b, d.Paragraph):
-            add(Paragraph(escape(b.text), styles["BodyText"]))
+            text = Paragraph(escape(b.text), styles["BodyText"])
+            if held and _height([text]) < RUNS_ON * _FRAME[1]:
+                held.append(text)  # a section's introduction stays with what it introduces
+            else:
+                add(text, lead=[Spacer(1, 4 * styles["BodyText"].leading)])
         elif isinstance(b, d.Bullets):
-            add(ListFlowable(
-                [ListItem(Paragraph(escape(x), styles["BodyText"]), leftIndent=10)
-                 for x in b.items], bulletType="bullet", start="•", leftIndent=10))
+            items = [ListItem(Paragraph(escape(x), styles["BodyText"]), leftIndent=10)
+                     for x in b.items]
+            add(ListFlowable(items, bulletType="bullet", start="•", leftIndent=10),
+                lead=[Paragraph(escape(b.items[0]), styles["BodyText"])])
         elif isinstance(b, d.Table):
             # the caption is the table's first row, spanning it: repeated with the header
             # on every page the table runs to, never apart from it
@@ -160,27 +255,35 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
             data = ([[Paragraph(escape(b.caption), caption)] + [""] * (len(b.header) - 1)]
                     if b.caption else [])
             widths = _widths(b, font, width)
+            if b.caption:
+                widths = _room_for_caption(widths, pdfmetrics.stringWidth(
+                    b.caption, font, caption.fontSize) + _PADDING, width)
             rooms = [w - _PADDING for w in widths]
             data += [[Paragraph(_markup(h, r, font + "-Bold"), head)
                       for h, r in zip(b.header, rooms)]]
             data += [[Paragraph(_markup(c, r, font), cell) for c, r in zip(row, rooms)]
                      for row in b.rows]
-            t = Table(data, colWidths=widths, repeatRows=top + 1, hAlign="LEFT")
-            t.setStyle(TableStyle([("SPAN", (0, 0), (-1, 0)), ("LEFTPADDING", (0, 0), (0, 0), 0)]
-                                  * top
-                                  + [("GRID", (0, top), (-1, -1), 0.3, colors.grey),
-                                     ("BACKGROUND", (0, top), (-1, top), colors.whitesmoke),
-                                     ("VALIGN", (0, 0), (-1, -1), "TOP")]))
-            add(t)
+            style = TableStyle([("SPAN", (0, 0), (-1, 0)), ("LEFTPADDING", (0, 0), (0, 0), 0)]
+                               * top
+                               + [("GRID", (0, top), (-1, -1), 0.3, colors.grey),
+                                  ("BACKGROUND", (0, top), (-1, top), colors.whitesmoke),
+                                  ("VALIGN", (0, 0), (-1, -1), "TOP")])
+            t, start = (Table(rows, colWidths=widths, repeatRows=top + 1, hAlign="LEFT")
+                        for rows in (data, data[:top + 1 + LEAD_ROWS]))
+            t.setStyle(style)
+            start.setStyle(style)
+            add(t, lead=[start])
         elif isinstance(b, d.Figure):
             img = Image(io.BytesIO(folder[b.path]))
             scale = min(width / img.imageWidth, 200 * mm / img.imageHeight)
             img.drawWidth, img.drawHeight = img.imageWidth * scale, img.imageHeight * scale
-            add(img, Paragraph(escape(b.caption), styles["Italic"]))
+            story.append(_Figure(held, img, Paragraph(escape(b.caption), styles["Italic"])))
+            story.append(Spacer(1, 4 * mm))
+            held = []
     if held:
         story.extend(held)
     buf = io.BytesIO()
     SimpleDocTemplate(buf, pagesize=A4, title=doc.title, author="suspctl", creator="suspctl",
-                      invariant=1, leftMargin=15 * mm, rightMargin=15 * mm,
-                      topMargin=15 * mm, bottomMargin=15 * mm).build(story)
+                      invariant=1, leftMargin=_MARGIN, rightMargin=_MARGIN,
+                      topMargin=_MARGIN, bottomMargin=_MARGIN).build(story)
     return buf.getvalue()

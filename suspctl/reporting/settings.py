@@ -13,7 +13,7 @@ from pydantic import BaseModel
 
 _UNIT = re.compile(r"\(([^()]{1,14})\)")
 _SYMBOLS = {"m", "s", "N", "Hz", "rad", "kg", "J", "W", "V", "A", "Ω", "F", "g", "%", "°",
-            "km", "h", "mm", "cm", "ms", "kN", "kW", "Wh", "min", "deg"}
+            "km", "h", "mm", "cm", "ms", "kN", "kW", "Wh", "min", "deg", "bytes"}
 """What a unit is made of (with ·, /, powers and digits between)."""
 
 
@@ -46,9 +46,12 @@ def unit_of(description: str | None) -> str:
     return ""
 
 
-def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "") -> list[list[str]]:
+def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "",
+                 unit: str = "") -> list[list[str]]:
     """(setting, value, unit) of every set field of a section, nested sections and
-    mappings by dotted names; unset (None) and empty values left out."""
+    mappings by dotted names; unset (None) and empty values left out. ``unit``: the unit
+    the field holding this section states, for a field that states none of its own (the
+    amplitude of friction_pitch, "Fφ (N·m)")."""
     rows = []
     fields = type(section).model_fields
     for name, info in fields.items():
@@ -59,7 +62,7 @@ def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "
         if value is None or value == {} or value == []:
             continue
         if isinstance(value, BaseModel):
-            rows += section_rows(value, prefix=f"{key}.")
+            rows += section_rows(value, prefix=f"{key}.", unit=unit_of(info.description))
         elif isinstance(value, dict):
             for k, v in value.items():
                 if isinstance(v, BaseModel):
@@ -67,19 +70,36 @@ def section_rows(section: BaseModel, skip: tuple[str, ...] = (), prefix: str = "
                 else:
                     rows.append([f"{key}.{k}", fmt(v), "SI" if isinstance(v, float) else ""])
         else:
-            rows.append([key, fmt(value), unit_of(info.description) or result_unit(key)])
+            rows.append([key, fmt(value),
+                         unit_of(info.description) or result_unit(key) or unit])
     return rows
 
 
-_BY_NAME = [("voltage", "V"), ("work", "J"), ("heat", "J"), ("energy", "J"),
-            ("time", "s"), ("power", "W"), ("peak_applied", "N"), ("peak_commanded", "N"),
-            ("force", "N"), ("frequency", "Hz"), ("_hz", "Hz"), ("ratio", "–")]
-"""The unit of a result key by what it names (first match)."""
+_BY_NAME = [("share", "–"), ("ratio", "–"), ("rel_diff", "–"), ("scale", "–"),
+            ("integral", ""), ("force_power", "N²"), ("voltage", "V"), ("work", "J"),
+            ("heat", "J"), ("energy", "J"), ("over", ""), ("power", "W"), ("time", "s"),
+            ("damping", "N·s/m"), ("resistance", "Ω"), ("force_constant", "N/A"),
+            ("peak_applied", "N"), ("peak_commanded", "N"), ("force", "N"),
+            ("frequency", "Hz"), ("hz", "Hz")]
+"""The unit of a result key by the words it names (whole words between underscores, the
+first rule that matches): a share, ratio or relative difference has none (–), an
+integral over frequency or a list over a swept value ("over_motor_damping") no unit
+known, else the quantity's own (capacitor_work J, force_power = E[F²] N²)."""
+
+
+def _named(part: str, words: str) -> bool:
+    return re.search(rf"(?:^|_){re.escape(words)}(?:_|$)", part) is not None
 
 
 def result_unit(key: str) -> str:
-    """The unit a result key names: capacitor_work J, charging_time s, final_voltage V."""
-    return next((u for word, u in _BY_NAME if word in key), "")
+    """The unit a result key names, by its last part (capacitor_work J, final_voltage
+    V, band_share_force_power –; self_powered none: "powered" is not "power"), else by
+    the nearest part above it that names one (circuit_time.capacitor s)."""
+    for part in reversed(key.split(".")):
+        unit = next((u for words, u in _BY_NAME if _named(part, words)), None)
+        if unit is not None:
+            return unit
+    return ""
 
 
 def result_rows(values: dict) -> list[list[str]]:
@@ -93,8 +113,10 @@ def result_rows(values: dict) -> list[list[str]]:
                 walk(v, path + [k])
             return
         words = [p.replace("_", " ") for p in path]
+        yes_no = isinstance(node, bool) or (isinstance(node, list) and node
+                                            and all(isinstance(x, bool) for x in node))
         rows.append([words[0] + (", " + ", ".join(words[1:]) if words[1:] else ""),
-                     fmt(node), result_unit(".".join(path))])
+                     fmt(node), "" if yes_no else result_unit(".".join(path))])
 
     walk(values, [])
     return rows
