@@ -33,16 +33,22 @@ def stationary_inputs(m: dict, experiments: dict) -> frozenset[str]:
     return frozenset(name for name, road in e.inputs.items() if road.stationary)
 
 
-def _summary_rows(m: dict, stationary: frozenset[str]) -> list[list[str]]:
-    """One row per run; its comfort class only on a stationary random road, as in the
-    experiment's own report."""
-    rows = []
+def _summary_table(m: dict, stationary: frozenset[str]) -> Table | None:
+    """One row per run on the experiment's nominal vehicle (the variants' are in its own
+    report), the columns that have a value in some row; the comfort class only on a
+    stationary random road, as in the experiment's own report."""
+    measured = []
     for c, by_key in in_order(m["runs"]):
         for key, run in in_order(by_key):
-            measures = common_measures(run, m["signals"], key.split("@")[0] in stationary)
-            rows.append([m["experiment"], m["controllers"][c]["label"], key]
-                        + [fmt(measures[label]) for label in _COLUMNS])
-    return rows
+            if "@" not in key:
+                measured.append((m["controllers"][c]["label"], key,
+                                 common_measures(run, m["signals"], key in stationary)))
+    columns = [label for label in _COLUMNS if any(x[label] is not None for *_, x in measured)]
+    if not measured:
+        return None
+    return Table(["suspension", "input"] + columns,
+                 [[c, key] + [fmt(x[label]) for label in columns] for c, key, x in measured],
+                 m.get("title", ""))
 
 
 _COLUMNS = ["RMS z̈ (m/s²)", "ISO 2631 a_w (m/s²)", "comfort (ISO 2631-1 Annex C)",
@@ -120,15 +126,19 @@ def index_document(reports: Path, loaded: dict | None = None) -> Document:
                       "all stay below 1."))
     doc.add(Table(KIND_COLUMNS, kinds_rows(experiments)))
     doc.add(Heading("Suspensions compared"))
-    doc.add(Paragraph("Common measures of every run: RMS and ISO 2631-1 weighted RMS of the "
-                      "body (heave) acceleration, the largest peak ratios to the stroke limit, "
-                      "to the static tire load and to the actuator limit (below 1: constraint "
-                      "met), and the energy the actuators put in. On a stationary random "
-                      "road, the likely reaction to that a_w of ISO 2631-1 Annex C (two "
-                      "where its ranges overlap; " + scale_text() + ")."))
-    doc.add(Table(["experiment", "suspension", "input"] + _COLUMNS,
-                  [row for m in experiments
-                   for row in _summary_rows(m, stationary_inputs(m, loaded or {}))]))
+    doc.add(Paragraph("Common measures of every run on each experiment's nominal vehicle "
+                      "(the runs on its vehicle variants are in its own report), one table "
+                      "per experiment: RMS and ISO 2631-1 weighted RMS of the body (heave) "
+                      "acceleration, the largest peak ratios to the stroke limit, to the "
+                      "static tire load and to the actuator limit (below 1: constraint met), "
+                      "and the energy the actuators put in. On a stationary random road, the "
+                      "likely reaction to that a_w of ISO 2631-1 Annex C (two where its "
+                      "ranges overlap; " + scale_text() + ")."))
+    for m in experiments:
+        table = _summary_table(m, stationary_inputs(m, loaded or {}))
+        if table is not None:
+            section = f" (Sect. {m['book_section']})" if m.get("book_section") else ""
+            doc.add(Heading(m["experiment"] + section, 3), table)
     return doc
 
 

@@ -48,7 +48,8 @@ def study_blocks(study: Study, labels: dict[str, str], meta: dict[str, Signal],
         variants = variants_of(c for pt in sweep["points"].values()
                                for c in pt["controllers"].values())
         values = lambda pt: [fmt(pt["values"][p["name"]]) for p in params]  # noqa: E731
-        designs = [values(pt) + [labels.get(c, c), res["status"], fmt(res["gamma"]),
+        designs = [values(pt) + [labels.get(c, c), res["status"].replace("_", " "),
+                                 fmt(res["gamma"]),
                                  _achieved(res), _checks(res, variants)]
                    for pt in sweep["points"].values()
                    for c, res in as_listed(pt["controllers"], labels)]
