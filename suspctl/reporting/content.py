@@ -13,6 +13,7 @@ from suspctl.evaluation.iso2631_comfort import scale_text
 from suspctl.reporting.document import Bullets, Document, Figure, Heading, Paragraph, Styled, Table
 from suspctl.reporting.folders import override_text
 from suspctl.reporting.measures import common_measures
+from suspctl.reporting.quantities import quantity_text, quantity_unit
 from suspctl.reporting.settings import fmt, percent, result_rows, section_rows
 from suspctl.reporting.verdicts import COLOURS, counts, counts_text, verdict
 from suspctl.vehicles.spec import parameters
@@ -94,13 +95,18 @@ def _spread(s: dict) -> str:
     return f"{fmt(s['mean'])} ± {fmt(s['std'])} ({fmt(s['min'])}–{fmt(s['max'])})"
 
 
-def _check_text(check) -> str:
-    """"runs.a.x.rms = 0.12 ≤ 1.1 × 0.11 (runs.b.x.rms)": a check with its numbers."""
-    right = fmt(check.right_value) + (f" ({check.right})" if check.right else "")
+def _check_text(check, labels: dict[str, str], signals: dict) -> str:
+    """"RMS of z̈s (A, input 'bump') = 0.12 m/s² ≤ 1.1 × 0.11 m/s², RMS of z̈s (B, input
+    'bump')": a check with its numbers and units, its quantities in words."""
+    said = lambda path: quantity_text(path, labels, signals)  # noqa: E731
+    valued = lambda value, path: " ".join(  # noqa: E731
+        x for x in (fmt(value), quantity_unit(path, signals)) if x)
+    right = (valued(check.right_value, check.right) + f", {said(check.right)}" if check.right
+             else fmt(check.right_value))
     scale = "" if check.scale == 1 else f"{fmt(check.scale)} × "
     ops = {"<": "<", "<=": "≤", ">": ">", ">=": "≥"}
-    return (f"{check.left} = {fmt(check.left_value)} {ops[check.op]} {scale}{right}"
-            + ("" if check.holds else " (fails)"))
+    return (f"{said(check.left)} = {valued(check.left_value, check.left)} {ops[check.op]} "
+            f"{scale}{right}" + ("" if check.holds else " (fails)"))
 
 
 def _gain_rows(evaluation, labels: dict[str, str]) -> list[list[str]]:
@@ -225,7 +231,8 @@ def experiment_document(experiment, evaluation, metrics: dict,
         doc.add(Paragraph(f"{held} of {len(evaluation.claims)} statements of the text hold in "
                           "these runs."))
         doc.add(Table(["statement", "source", "measured", "holds", "note"],
-                      [[c.statement, c.source, "; ".join(_check_text(k) for k in c.checks),
+                      [[c.statement, c.source,
+                        "; ".join(_check_text(k, labels, metrics["signals"]) for k in c.checks),
                         Styled(fmt(c.holds), COLOURS["reproduced" if c.holds
                                                      else "not reproduced"]), c.note]
                        for c in evaluation.claims]))
