@@ -24,6 +24,7 @@ from suspctl.pipeline.api import synthesize
 from suspctl.roads.wheels import road_profile
 from suspctl.simulation.closed_loop_run import initial_state
 from suspctl.simulation.nonlinear import simulate
+from suspctl.vehicles.linear_adapter import LinearVehicle
 
 
 class Uncompiled:
@@ -47,12 +48,16 @@ class UncompiledActuator:
         return Uncompiled(self.actuator.for_run(t, n_inputs))
 
 
-def _loop(experiment: str, controller: str, tmp_path, duration: float = 0.6):
+def _loop(experiment: str, controller: str, tmp_path, duration: float = 0.6,
+          overrides: tuple[str, ...] = ()):
     exp = load_experiment(REPO / "experiments" / experiment,
                           [f"inputs.{name}.duration={duration}" for name in
-                           load_experiment(REPO / "experiments" / experiment).inputs])
+                           load_experiment(REPO / "experiments" / experiment).inputs]
+                          + list(overrides))
     design = synthesize(exp, cache_dir=tmp_path)[controller]
     car = exp.vehicle.build()
+    if not hasattr(car, "rhs"):  # a linear vehicle, as the engine runs it
+        car = LinearVehicle.of(car, exp.limits)
     name, spec = next(iter(exp.inputs.items()))
     road = road_profile(spec, car.wheel_positions, exp.simulation.dt)
     return (car, build(design.law, car), road, exp.simulation.dt,
@@ -87,6 +92,42 @@ def test_compiled_and_python_runs_agree(experiment, controller, actuator, tmp_pa
     assert np.ptp(compiled.x[0]) > 1e-3  # the body moved
     if controller != "passive":
         assert np.ptp(compiled.xi) > 0  # the law's state moved
+
+
+@pytest.fixture(scope="module")
+def shared_cache(tmp_path_factory):
+    """One artifact cache for the designs of the Ch. 7 experiments below."""
+    return tmp_path_factory.mktemp("cache")
+
+
+EARLY_BUMP = ("inputs.bump.start=0.02", "inputs.bump.end=0.27")
+"""The raised-cosine bump of Ch. 7 moved into the shortened run."""
+
+
+@pytest.mark.parametrize(("experiment", "controller"), [
+    ("ch7_1_linear_through_eh.yaml", "k_eh_prop_1000"),  # linear plant, force loops
+    ("ch7_1_linear_through_eh.yaml", "k_eh_comp_300"),
+])
+def test_compiled_and_python_runs_agree_through_the_experiments_actuators(
+        experiment, controller, shared_cache):
+    """The actuator chain the experiment gives the controller (the electro-hydraulic one of
+    (7.3), which reads the vehicle's stroke velocity), on the model the engine runs."""
+    exp = load_experiment(REPO / "experiments" / experiment)
+    early = EARLY_BUMP if exp.inputs["bump"].type == "raised_cosine" else ()
+    model, law, road, dt, x0 = _loop(experiment, controller, shared_cache, duration=0.3,
+                                     overrides=early)
+    chain = Chain(*(spec.build(exp.limits, model)
+                    for spec in exp.controllers[controller].actuator))
+    assert model.kernel() is not None and all(
+        r.kernel() is not None for r in chain.for_run(road.t, len(model.actuator_names)).runs)
+    compiled = simulate(model, law, road, dt, actuator=chain, x0=x0)
+    python = simulate(Uncompiled(model), Uncompiled(law), road, dt,
+                      actuator=UncompiledActuator(chain), x0=x0)
+    for field in ("x", "xi", "xa", "commanded", "applied"):
+        a, b = getattr(compiled, field), getattr(python, field)
+        scale = np.max(np.abs(b), initial=1.0)
+        np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12 * scale, err_msg=field)
+    assert np.ptp(compiled.xa) > 1.0  # the hydraulic force moved (N)
 
 
 def test_a_python_law_runs_with_compiled_parts_around_it(tmp_path):

@@ -26,16 +26,64 @@ and turns negative when the load pressure exceeds the supply in the flow's direc
 The orifice law then reverses the flow, so the root is taken as the signed root
 sgn(Δp)·√|Δp| (continuous through Δp = 0) rather than clipped to zero, which would
 freeze the force exactly where it is already beyond what the supply can hold.
+
+The equations are the kernels below, which the engine runs compiled when the actuator
+knows the vehicle's stroke-velocity array (``strokes``) and the methods call otherwise.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
-from suspctl.actuators.protocol import Memoryless
+from suspctl.actuators.protocol import Memoryless, no_begin
+from suspctl.kernels import Kernel, compiled, jitable, vector
+from suspctl.vehicles.stroke_rates import stroke_velocity
+
+# The kernels' parameters: [the command (0 the valve opening, 1 a force through the
+# proportional loop, 2 through the compensated loop), A, μ, Ps, α, β, ωf, min_drop, the
+# vehicle's stroke-velocity array (:mod:`suspctl.vehicles.stroke_rates`), if known].
+_STROKES = 8
+
+
+@jitable
+def _opening(p, xa, commanded, dyd):
+    """x_v (m): the command, or the force loop's opening for the commanded force F*; Δẏ
+    = dyd."""
+    if p[0] == 0.0:
+        return commanded.copy()
+    A, mu, ps, alpha, beta, wf, min_drop = p[1], p[2], p[3], p[4], p[5], p[6], p[7]
+    rate = wf * (commanded - xa)
+    if p[0] == 1.0:
+        return rate / (A * mu * np.sqrt(ps))
+    flow = rate + beta * xa + alpha * A * A * dyd
+    drop = ps - np.sign(flow) * xa / A
+    return flow / (A * mu * np.sqrt(np.maximum(drop, min_drop * ps)))
+
+
+@jitable
+def _force_rate(p, xa, commanded, dyd):
+    """Ḟ of (7.3) at the valve opening the command asks for."""
+    A, mu, ps, alpha, beta = p[1], p[2], p[3], p[4], p[5]
+    xv = _opening(p, xa, commanded, dyd)
+    drop = ps - np.sign(xv) * xa / A
+    return -beta * xa - alpha * A * A * dyd + A * mu * xv * np.sign(drop) * np.sqrt(np.abs(drop))
+
+
+def _rate(p, t, xa, commanded, x):
+    return _force_rate(p, xa, commanded, stroke_velocity(p[_STROKES:], x))
+
+
+def _force(p, t, xa, commanded, x):
+    """The delivered force: F, the state."""
+    return xa
+
+
+def _measured(p, t, xa, x):
+    return xa
 
 
 @dataclass(frozen=True)
@@ -64,6 +112,10 @@ class ElectroHydraulic(Memoryless):
     min_drop: float = 0.01
     """The smallest orifice drop the compensated loop inverts, as a fraction of Ps."""
 
+    strokes: np.ndarray | None = field(default=None, compare=False)
+    """The vehicle's stroke-velocity array (:mod:`suspctl.vehicles.stroke_rates`), which
+    the compiled run needs; None: the actuator runs in Python only."""
+
     @classmethod
     def from_fluid(cls, *, bulk_modulus: float, total_volume: float,
                    **kwargs) -> "ElectroHydraulic":
@@ -74,36 +126,42 @@ class ElectroHydraulic(Memoryless):
     def beta(self) -> float:
         return self.alpha * self.ctp
 
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        command = 0.0 if self.force_loop is None else (2.0 if self.compensated else 1.0)
+        return np.concatenate([
+            [command, self.area, self.mu, self.supply_pressure, self.alpha, self.beta,
+             self.force_loop or 0.0, self.min_drop],
+            () if self.strokes is None else self.strokes]).astype(float)
+
+    def kernel(self) -> Kernel | None:
+        if self.strokes is None:
+            return None
+        return Kernel({"begin": no_begin, "applied": _force, "rate": _rate,
+                       "measured": _measured}, self._parameters)
+
     def initial_state(self) -> np.ndarray:
         return np.broadcast_to(np.asarray(self.initial_force, dtype=float),
                                (self.n_states,)).copy()
 
     def applied(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                 x: np.ndarray) -> np.ndarray:
-        return xa
+        return _force(self._parameters, t, xa, commanded, x)
 
     def measured(self, t: float, xa: np.ndarray, x: np.ndarray) -> np.ndarray:
         """The force F, a state: what a load cell reads, whatever the valve is doing."""
-        return xa
+        return _measured(self._parameters, t, xa, x)
 
     def valve_opening(self, commanded: np.ndarray, xa: np.ndarray,
                       x: np.ndarray) -> np.ndarray:
         """x_v (m): the command, or the force loop's opening for the commanded force."""
-        if self.force_loop is None:
-            return commanded
-        rate = self.force_loop * (commanded - xa)
-        if not self.compensated:
-            return rate / (self.area * self.mu * np.sqrt(self.supply_pressure))
-        A = self.area
-        flow = rate + self.beta * xa + self.alpha * A * A * self.stroke_velocity(x)
-        drop = self.supply_pressure - np.sign(flow) * xa / A
-        g = np.sqrt(np.maximum(drop, self.min_drop * self.supply_pressure))
-        return flow / (A * self.mu * g)
+        return compiled(_opening)(self._parameters, vector(xa), vector(commanded),
+                                  self._stroke_velocity(x))
 
     def derivative(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                    x: np.ndarray) -> np.ndarray:
-        A = self.area
-        xv = self.valve_opening(commanded, xa, x)
-        drop = self.supply_pressure - np.sign(xv) * xa / A
-        flow = A * self.mu * xv * np.sign(drop) * np.sqrt(np.abs(drop))
-        return -self.beta * xa - self.alpha * A * A * self.stroke_velocity(x) + flow
+        return compiled(_force_rate)(self._parameters, vector(xa), vector(commanded),
+                                     self._stroke_velocity(x))
+
+    def _stroke_velocity(self, x: np.ndarray) -> np.ndarray:
+        return vector(self.stroke_velocity(x))

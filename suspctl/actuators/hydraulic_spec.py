@@ -75,15 +75,18 @@ class ElectroHydraulicSpec(ActuatorSpec, StepLimit, LoopResponse):
         return self.command == "force"
 
     def build(self, limits: Limits, model) -> ElectroHydraulic:
-        return self.actuator(model.stroke_velocity, len(model.actuator_names))
+        return self.actuator(model.stroke_velocity, len(model.actuator_names),
+                             getattr(model, "stroke_parameters", None))
 
-    def actuator(self, stroke_velocity, n: int) -> ElectroHydraulic:
-        """n actuators across the stroke velocities ``stroke_velocity(x)``."""
+    def actuator(self, stroke_velocity, n: int, strokes=None) -> ElectroHydraulic:
+        """n actuators across the stroke velocities ``stroke_velocity(x)`` (in the compiled
+        run: the array ``strokes`` of :mod:`suspctl.vehicles.stroke_rates`)."""
         return ElectroHydraulic.from_fluid(
             bulk_modulus=self.bulk_modulus, total_volume=self.total_volume,
             stroke_velocity=stroke_velocity, n_states=n, area=self.area, mu=self.flow_gain,
             supply_pressure=self.supply_pressure, ctp=self.leakage,
-            force_loop=self.force_loop_bandwidth, compensated=self.force_loop == "compensated")
+            force_loop=self.force_loop_bandwidth, compensated=self.force_loop == "compensated",
+            strokes=strokes)
 
     def loop_response(self, plant, law, output: str, f_hz: np.ndarray) -> np.ndarray:
         """G(j2πf) of w → output with the actuators linearised at rest in the loop

@@ -348,6 +348,13 @@ class CornerModel:
         """Δẏ across each corner's actuator (m/s) at the state x (n,)."""
         return compiled(_all_strokes)(self.kernel_parameters, vector(x).reshape(1, -1))[1][0]
 
+    @cached_property
+    def stroke_parameters(self) -> np.ndarray:
+        """Δẏ's array for the kernels that need it (:mod:`.stroke_rates`)."""
+        from suspctl.vehicles.stroke_rates import corner_strokes  # it imports this module
+
+        return corner_strokes(self.kernel_parameters)
+
     # -- signals -----------------------------------------------------------------------------
     def static_tire_loads(self) -> np.ndarray:
         """The tire forces (N, compression positive) at the static equilibrium under gravity:
