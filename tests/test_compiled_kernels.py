@@ -107,6 +107,10 @@ EARLY_BUMP = ("inputs.bump.start=0.02", "inputs.bump.end=0.27")
 @pytest.mark.parametrize(("experiment", "controller"), [
     ("ch7_1_linear_through_eh.yaml", "k_eh_prop_1000"),  # linear plant, force loops
     ("ch7_1_linear_through_eh.yaml", "k_eh_comp_300"),
+    ("ch7_1_hydraulic_backstepping.yaml", "s2_forces"),  # (7.6)-(7.7) through a force loop
+    ("ch7_1_hydraulic_backstepping.yaml", "s3_filtered"),  # (7.9)-(7.10) on the valve
+    ("ch7_2_bump.yaml", "arc"),  # (7.35)-(7.40), with the force-rate disturbance d0
+    ("ch7_2_bump.yaml", "backstepping"),
 ])
 def test_compiled_and_python_runs_agree_through_the_experiments_actuators(
         experiment, controller, shared_cache):

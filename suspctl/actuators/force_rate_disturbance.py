@@ -15,10 +15,29 @@ from typing import Literal
 
 import numpy as np
 
-from suspctl.actuators.protocol import Memoryless
+from suspctl.actuators.protocol import Memoryless, no_begin
 from suspctl.actuators.spec import ActuatorSpec
+from suspctl.kernels import Kernel, jitable
 from suspctl.limits import Limits
 from suspctl.section import Positive
+
+
+# The kernels' parameters: [|d0|].
+
+def _passed_on(p, t, xa, commanded, x):
+    """F + D: the force passed on with the integral of d0."""
+    return commanded + xa
+
+
+@jitable
+def _alternating(amplitude, t):
+    """d0(t) = amplitude·(−1)^round(t) (N/s)."""
+    return amplitude * (-1.0) ** np.round(t)
+
+
+def _rate(p, t, xa, commanded, x):
+    """Ḋ = d0(t) for every actuator."""
+    return np.full(xa.size, _alternating(p[0], t))
 
 
 @dataclass(frozen=True)
@@ -33,15 +52,19 @@ class ForceRateDisturbance(Memoryless):
 
     def rate(self, t: float) -> float:
         """d0(t) = amplitude·(−1)^round(t) (N/s)."""
-        return self.amplitude * (-1.0) ** np.round(t)
+        return _alternating(self.amplitude, t)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"begin": no_begin, "applied": _passed_on, "rate": _rate},
+                      np.array([self.amplitude], dtype=float))
 
     def applied(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                 x: np.ndarray) -> np.ndarray:
-        return commanded + xa
+        return _passed_on(None, t, xa, commanded, x)
 
     def derivative(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                    x: np.ndarray) -> np.ndarray:
-        return np.full(self.n_states, self.rate(t))
+        return _rate(np.array([self.amplitude]), t, xa, commanded, x)
 
 
 class ForceRateDisturbanceSpec(ActuatorSpec):

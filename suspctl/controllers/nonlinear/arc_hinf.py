@@ -27,19 +27,61 @@ What the text leaves open, and what is done here:
 - The pressure drop under the root of (7.40) is floored (:mod:`.valve`).
 
 Controller state ξ = [ρ], θ̂1 = clip(ρ, θ1m, θ1M) (:mod:`.projection`). The law measures F
-(``reads_actuator``): a load-pressure sensor, as (7.36) needs.
+(``reads_actuator``): a load-pressure sensor, as (7.36) needs. The equations are the kernel
+functions below, which the engine runs compiled and the methods call.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from suspctl.controllers.law import RuntimeLaw
-from suspctl.controllers.nonlinear.force_loop import ForceLoop
-from suspctl.controllers.nonlinear.projection import Projection
-from suspctl.controllers.nonlinear.valve import valve_opening
+from suspctl.controllers.nonlinear.force_loop import (ForceLoop, force_error, loop_matrices,
+                                                      loop_opening, nominal_rate)
+from suspctl.controllers.nonlinear.projection import Projection, estimate, rate
+from suspctl.kernels import Kernel, compiled, dot, jitable, vector
+
+# The kernels' parameters: [Ctp, k, ε1, h, r, θ1m, θ1M, κ, n_u, n, 2B_pᵀP (n_u × n,
+# row-major), the loop (force_loop.py)].
+_CROSS = 10
+
+
+@jitable
+def _loop(p):
+    """The force loop's array (its A at [2])."""
+    return p[_CROSS + int(p[8]) * int(p[9]):]
+
+
+@jitable
+def _terms(p, xi, x, F):
+    """(e1, ηa, ηs, A_p x + B_p F) of (7.36), (7.39)."""
+    n_u, n = int(p[8]), int(p[9])
+    q = _loop(p)
+    theta = estimate(xi, p[5:6], p[6:7])[0]
+    H, _, _, C2 = loop_matrices(q)
+    nominal = nominal_rate(q, x, F)
+    e1 = force_error(q, x, F)
+    cross = dot(p[_CROSS:_CROSS + n_u * n].reshape(n_u, n), x)
+    eta_a = p[0] * F + q[2]**2 * dot(C2, nominal) + (dot(H, nominal) - cross - p[2] * e1) / theta
+    eta_s = -p[3] * e1 / (4 * p[5])
+    return e1, eta_a, eta_s, nominal
+
+
+def _output(p, t, xi, x, measured):
+    """u = x_v of (7.40) for η = ηa + ηs."""
+    _, eta_a, eta_s, _ = _terms(p, xi, x, measured)
+    return loop_opening(_loop(p), eta_a + eta_s, measured, p[1])
+
+
+def _derivative(p, t, xi, x, commanded, applied):
+    """ρ̇ = Proj(r τ) of (7.37), τ = e1ᵀ(−Ctp F − A² C2(A_p x + B_p F) + η)."""
+    e1, eta_a, eta_s, nominal = _terms(p, xi, x, applied)
+    q = _loop(p)
+    bracket = -p[0] * applied - q[2]**2 * dot(loop_matrices(q)[3], nominal) + eta_a + eta_s
+    return rate(xi, np.array([np.sum(p[4] * e1 * bracket)]), p[5:6], p[6:7], p[7])
 
 
 @dataclass(frozen=True)
@@ -81,17 +123,21 @@ class ArcHinf(RuntimeLaw):
     def initial_state(self) -> np.ndarray:
         return np.array([self.initial_estimate], dtype=float)
 
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        lp, pr = self.loop, self.projection
+        cross = 2 * lp.B.T @ self.lyapunov
+        return np.concatenate([
+            [self.ctp, self.valve_constant, self.epsilon1, self.robust_gain, self.rate,
+             pr.lower[0], pr.upper[0], pr.return_rate, *cross.shape], np.ravel(cross),
+            lp.parameters]).astype(float)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _output, "derivative": _derivative}, self._parameters)
+
     def terms(self, xi: np.ndarray, x: np.ndarray, F: np.ndarray):
         """(e1, ηa, ηs) of (7.36), (7.39) at the state x, forces F and the θ̂1 of ξ."""
-        theta = self.projection.estimate(xi)[0]
-        lp = self.loop
-        nominal = lp.nominal_rate(x, F)
-        e1 = lp.error(x, F)
-        eta_a = (self.ctp * F + lp.area**2 * (lp.C2 @ nominal)
-                 + (lp.H @ nominal - 2 * lp.B.T @ self.lyapunov @ x - self.epsilon1 * e1)
-                 / theta)
-        eta_s = -self.robust_gain * e1 / (4 * self.projection.lower[0])
-        return e1, eta_a, eta_s
+        return compiled(_terms)(self._parameters, vector(xi), vector(x), vector(F))[:3]
 
     def flow(self, xi: np.ndarray, x: np.ndarray, F: np.ndarray) -> np.ndarray:
         """η = ηa + ηs."""
@@ -100,19 +146,13 @@ class ArcHinf(RuntimeLaw):
 
     def output(self, t: float, xi: np.ndarray, x: np.ndarray, F: np.ndarray) -> np.ndarray:
         """u = x_v of (7.40)."""
-        lp = self.loop
-        return valve_opening(self.flow(xi, x, F), F, area=lp.area,
-                             valve_constant=self.valve_constant,
-                             supply_pressure=lp.supply_pressure, min_drop=lp.min_drop)
+        return compiled(_output)(self._parameters, float(t), vector(xi), vector(x), vector(F))
 
     def derivative(self, t: float, xi: np.ndarray, x: np.ndarray, commanded: np.ndarray,
                    applied: np.ndarray) -> np.ndarray:
         """ρ̇ = Proj(r τ), τ = e1ᵀ(−Ctp F − A² C2(A_p x + B_p F) + η), F the delivered force."""
-        lp = self.loop
-        e1, eta_a, eta_s = self.terms(xi, x, applied)
-        bracket = (-self.ctp * applied - lp.area**2 * (lp.C2 @ lp.nominal_rate(x, applied))
-                   + eta_a + eta_s)
-        return self.projection.rate(xi, np.array([self.rate * e1 @ bracket]))
+        return compiled(_derivative)(self._parameters, float(t), vector(xi), vector(x),
+                                     vector(commanded), vector(applied))
 
     def traces(self, t, xi, x, signals) -> dict:
         """The force errors e1 = F − H x, the valve openings and θ̂1."""

@@ -12,7 +12,8 @@ entry 2MᵀN w into e1ᵀė1 (2e1ᵀMᵀNw ≤ |M e1|² + |N w|²) at the price 
 
 The book gives neither Π nor N: both are parameters (docs/scenarios.md, Sect. 7.2,
 decision 3). With N invertible M = ½ N⁻ᵀ ((α A² C2 + H) B_w)ᵀ; without N (N → ∞) M = 0.
-The valve opening inverts the orifice law with the flow gain μ (:mod:`.valve`).
+The valve opening inverts the orifice law with the flow gain μ (:mod:`.valve`). The
+equations are the kernel functions below, which the engine runs compiled and the methods call.
 """
 
 from __future__ import annotations
@@ -23,8 +24,32 @@ from functools import cached_property
 import numpy as np
 
 from suspctl.controllers.law import StaticLaw
-from suspctl.controllers.nonlinear.force_loop import ForceLoop
-from suspctl.controllers.nonlinear.valve import valve_opening
+from suspctl.controllers.nonlinear.force_loop import (ForceLoop, force_error, loop_opening,
+                                                      nominal_rate)
+from suspctl.kernels import Kernel, compiled, dot, jitable, vector
+
+# The kernels' parameters: [μ, β = α Ctp, n_u, n, α A² C2 + H (n_u × n), MᵀM + Π (n_u × n_u),
+# row-major, the loop (force_loop.py)].
+
+
+@jitable
+def _flow(p, x, F):
+    """η (N/s)."""
+    n_u, n = int(p[2]), int(p[3])
+    gain = p[4:4 + n_u * n].reshape(n_u, n)
+    damping = p[4 + n_u * n:4 + n_u * (n + n_u)].reshape(n_u, n_u)
+    q = p[4 + n_u * (n + n_u):]
+    return p[1] * F + dot(gain, nominal_rate(q, x, F)) - dot(damping, force_error(q, x, F))
+
+
+def _output(p, t, xi, x, measured):
+    """The valve opening for η."""
+    n_u, n = int(p[2]), int(p[3])
+    return loop_opening(p[4 + n_u * (n + n_u):], _flow(p, x, measured), measured, p[0])
+
+
+def _no_rate(p, t, xi, x, commanded, applied):
+    return xi
 
 
 @dataclass(frozen=True)
@@ -60,23 +85,32 @@ class BacksteppingHinf(StaticLaw):
     @cached_property
     def m(self) -> np.ndarray:
         """M = ½ N⁻ᵀ ((α A² C2 + H) B_w)ᵀ, or 0 without N."""
-        lp = self.loop
-        coupling = (self.alpha * lp.area**2 * lp.C2 + lp.H) @ self.Bw
+        coupling = self._gain @ self.Bw
         if self.n_weight is None:
             return np.zeros_like(coupling)
         return 0.5 * np.linalg.solve(self.n_weight.T, coupling.T)
 
+    @cached_property
+    def _gain(self) -> np.ndarray:
+        """α A² C2 + H."""
+        lp = self.loop
+        return self.alpha * lp.area**2 * lp.C2 + lp.H
+
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        return np.concatenate([[self.mu, self.alpha * self.ctp, *self._gain.shape],
+                               np.ravel(self._gain), np.ravel(self.m.T @ self.m + self.feedback),
+                               self.loop.parameters]).astype(float)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _output, "derivative": _no_rate}, self._parameters)
+
     def flow(self, x: np.ndarray, F: np.ndarray) -> np.ndarray:
         """η (N/s)."""
-        lp = self.loop
-        return (self.alpha * self.ctp * F
-                + (self.alpha * lp.area**2 * lp.C2 + lp.H) @ lp.nominal_rate(x, F)
-                - (self.m.T @ self.m + self.feedback) @ lp.error(x, F))
+        return compiled(_flow)(self._parameters, vector(x), vector(F))
 
     def output(self, t: float, xi: np.ndarray, x: np.ndarray, F: np.ndarray) -> np.ndarray:
-        lp = self.loop
-        return valve_opening(self.flow(x, F), F, area=lp.area, valve_constant=self.mu,
-                             supply_pressure=lp.supply_pressure, min_drop=lp.min_drop)
+        return compiled(_output)(self._parameters, float(t), vector(xi), vector(x), vector(F))
 
     def traces(self, t, xi, x, signals) -> dict:
         """The force errors e1 = F − H x and the valve openings."""

@@ -5,17 +5,55 @@ what they cannot see), the stroke rows C2 of ż2 = C2 ẋ and the actuators' pis
 supply pressure.
 
 The matrices are the nominal plant's, handed over by the design, so a law runs unchanged
-on a vehicle variant (the body masses 1100 and 1300 kg of Fig. 7.13)."""
+on a vehicle variant (the body masses 1100 and 1300 kg of Fig. 7.13). The laws' kernels read
+the loop through the array :attr:`ForceLoop.parameters` (the functions below)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
+from suspctl.controllers.nonlinear.valve import valve_opening
+from suspctl.kernels import dot, jitable
+
 FORCES = ("force_fl", "force_fr", "force_rl", "force_rr")
 """The full car's actuator force signals, in the order of F."""
+
+
+# The loop's array: [n_u, n, A, Ps, min_drop, H (n_u × n), A_p (n × n), B_p (n × n_u),
+# C2 (n_u × n), row-major].
+
+@jitable
+def loop_matrices(q):
+    """H, A_p, B_p, C2."""
+    n_u, n = int(q[0]), int(q[1])
+    h = 5 + n_u * n
+    a = h + n * n
+    b = a + n * n_u
+    return (q[5:h].reshape(n_u, n), q[h:a].reshape(n, n), q[a:b].reshape(n, n_u),
+            q[b:b + n_u * n].reshape(n_u, n))
+
+
+@jitable
+def force_error(q, x, F):
+    """e1 = F − H x (N)."""
+    return F - dot(loop_matrices(q)[0], x)
+
+
+@jitable
+def nominal_rate(q, x, F):
+    """A_p x + B_p F: ẋ without the road."""
+    _, A, B, _ = loop_matrices(q)
+    return dot(A, x) + dot(B, F)
+
+
+@jitable
+def loop_opening(q, flow, F, valve_constant):
+    """x_v of (7.40) for the flow terms η at the forces F (:mod:`.valve`)."""
+    return valve_opening(flow, F, q[2], valve_constant, q[3], q[4])
 
 
 @dataclass(frozen=True)
@@ -42,13 +80,12 @@ class ForceLoop:
                    area=p["area"], supply_pressure=p["supply_pressure"],
                    min_drop=p["min_drop"])
 
-    def error(self, x: np.ndarray, F: np.ndarray) -> np.ndarray:
-        """e1 = F − H x (N)."""
-        return F - self.H @ x
-
-    def nominal_rate(self, x: np.ndarray, F: np.ndarray) -> np.ndarray:
-        """A_p x + B_p F: ẋ without the road."""
-        return self.A @ x + self.B @ F
+    @cached_property
+    def parameters(self) -> np.ndarray:
+        """The loop in the laws' kernels (layout above :func:`loop_matrices`)."""
+        return np.concatenate([[*self.H.shape, self.area, self.supply_pressure, self.min_drop]]
+                              + [np.ravel(m) for m in (self.H, self.A, self.B, self.C2)]
+                              ).astype(float)
 
     def traces(self, x: np.ndarray, signals: dict, opening: Callable) -> dict:
         """e1 and the valve openings u_i over a run; ``opening(k, F)`` is the law's command

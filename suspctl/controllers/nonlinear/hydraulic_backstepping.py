@@ -26,18 +26,61 @@ The units of the rates. Table 7.2 prints r1 = r2 = 0.01; in SI, β̂̇e (Pa/s) =
 over a run: the SI reading leaves β̂e at its initial 800 MPa, which the experiment shows.
 
 Controller state ξ = [ρM, ρI, F̄1d, F̄2d, ρβ1, ρβ2], the ρ projected (:mod:`.projection`).
+The equations are the kernel functions below (the engine runs them compiled).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from suspctl.controllers.law import RuntimeLaw
 from suspctl.controllers.nonlinear.body_loop import common
-from suspctl.controllers.nonlinear.projection import Projection
-from suspctl.controllers.nonlinear.virtual_forces import VirtualForceBackstepping
+from suspctl.controllers.nonlinear.projection import Projection, estimate, rate
+from suspctl.controllers.nonlinear.valve import valve_opening
+from suspctl.controllers.nonlinear.virtual_forces import (VirtualForceBackstepping,
+                                                          adaptation, law_body,
+                                                          virtual_forces)
+from suspctl.kernels import Kernel, compiled, jitable, vector
+from suspctl.vehicles.corners import strokes
+
+# The kernels' parameters: [4Ctp/Vt, 4A²/Vt, A, 4kq/Vt, Ps, min_drop, ke (2), τ (2), r (2),
+# β̂e's min (2) and max (2), its κ, the virtual forces' (virtual_forces.py)].
+_FORCES = 17
+
+
+@jitable
+def _tracking(p, xi, x, forces):
+    """Q of (7.9), Θ = (−c − yF/τ − ke·eF)/β̂e, eF and [F1d, F2d]."""
+    vf = p[_FORCES:]
+    desired, pp = virtual_forces(vf, xi[:2], x)
+    body = law_body(vf)
+    a, b = body[0], body[1]
+    coupling = np.array([pp[0] + a * pp[1], pp[0] - b * pp[1]])
+    y, e = xi[2:4] - desired, forces - xi[2:4]
+    beta = estimate(xi[4:], p[12:14], p[14:16])
+    theta = (-coupling - y / p[8:10] - p[6:8] * e) / beta
+    dy, dyd = np.empty(2), np.empty(2)
+    strokes(body[2:], x, dy, dyd)  # the body's vehicle (body_axes.py)
+    q = theta + p[0] * forces + p[1] * dyd
+    return q, theta, e, desired
+
+
+def _output(p, t, xi, x, measured):
+    """x_v of (7.10), Vt·Q/(4·A·kq·√(Ps − sgn(Q)·F/A)), sgn(x_v) = sgn(Q) (:mod:`.valve`)."""
+    return valve_opening(_tracking(p, xi, x, measured)[0], measured, p[2], p[3], p[4], p[5])
+
+
+def _derivative(p, t, xi, x, commanded, applied):
+    """[Proj of (7.6)–(7.7) | (Fid − F̄id)/τi | Proj(ri·Θi·eFi) of (7.9)]."""
+    _, theta, e, desired = _tracking(p, xi, x, applied)
+    out = np.empty(6)
+    out[:2] = adaptation(p[_FORCES:], xi[:2], x)
+    out[2:4] = (desired - xi[2:4]) / p[8:10]
+    out[4:] = rate(xi[4:], p[10:12] * theta * e, p[12:14], p[14:16], p[16])
+    return out
 
 
 @dataclass(frozen=True)
@@ -67,11 +110,13 @@ class HydraulicConstants:
         """4A²/Vt of (7.8) (m); βe times it is the oil-column stiffness (N/m)."""
         return 4.0 * self.area**2 / self.total_volume
 
-    def opening(self, q: np.ndarray, forces: np.ndarray) -> np.ndarray:
-        """x_v of (7.10) for the designed Q, sgn(x_v) = sgn(Q)."""
-        drop = self.supply_pressure - np.sign(q) * forces / self.area
-        g = np.sqrt(np.maximum(drop, self.min_drop * self.supply_pressure))
-        return self.total_volume * q / (4.0 * self.area * self.valve_coefficient * g)
+    @property
+    def parameters(self) -> np.ndarray:
+        """[4Ctp/Vt, 4A²/Vt, A, 4kq/Vt, Ps, min_drop] for the law's kernels: (7.10) is the
+        valve's inverse with the constant 4kq/Vt."""
+        return np.array([self.leakage_gain, self.stroke_gain, self.area,
+                         4.0 * self.valve_coefficient / self.total_volume,
+                         self.supply_pressure, self.min_drop])
 
 
 @dataclass(frozen=True)
@@ -115,32 +160,32 @@ class HydraulicBackstepping(RuntimeLaw):
         return np.concatenate([body, desired,
                                self.bulk_projection.estimate(self.bulk_initial)])
 
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        bulk = self.bulk_projection
+        return np.concatenate([self.hydraulics.parameters, self.k_force, self.time_constant,
+                               self.bulk_rate, bulk.lower, bulk.upper, [bulk.return_rate],
+                               self.forces.parameters]).astype(float)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _output, "derivative": _derivative}, self._parameters)
+
     def tracking(self, xi: np.ndarray, x: np.ndarray, forces: np.ndarray):
         """Q of (7.9), Θ = (−c − yF/τ − ke·eF)/β̂e, eF and [F1d, F2d]."""
-        h = self.hydraulics
-        desired, p = self.forces.virtual_forces(xi[:2], x)
-        a, b = self.forces.body.vehicle.a, self.forces.body.vehicle.b
-        coupling = np.array([p[0] + a * p[1], p[0] - b * p[1]])
-        y, e = xi[2:4] - desired, forces - xi[2:4]
-        beta = self.bulk_projection.estimate(xi[4:])
-        theta = (-coupling - y / self.time_constant - self.k_force * e) / beta
-        stroke_velocity = self.forces.body.vehicle.stroke_velocity(x)
-        q = theta + h.leakage_gain * forces + h.stroke_gain * stroke_velocity
-        return q, theta, e, desired
+        return compiled(_tracking)(self._parameters, vector(xi), vector(x), vector(forces))
 
     def output(self, t: float, xi: np.ndarray, x: np.ndarray,
                measured: np.ndarray) -> np.ndarray:
         """[x_v1, x_v2] (m) of (7.10)."""
-        return self.hydraulics.opening(self.tracking(xi, x, measured)[0], measured)
+        return compiled(_output)(self._parameters, float(t), vector(xi), vector(x),
+                                 vector(measured))
 
     def derivative(self, t: float, xi: np.ndarray, x: np.ndarray, commanded: np.ndarray,
                    applied: np.ndarray) -> np.ndarray:
         """[Proj of (7.6)–(7.7) | (Fid − F̄id)/τi | Proj(ri·Θi·eFi)], with the delivered
         force ``applied`` = Fi."""
-        _, theta, e, desired = self.tracking(xi, x, applied)
-        return np.concatenate([self.forces.derivative(t, xi[:2], x, commanded, applied),
-                               (desired - xi[2:4]) / self.time_constant,
-                               self.bulk_projection.rate(xi[4:], self.bulk_rate * theta * e)])
+        return compiled(_derivative)(self._parameters, float(t), vector(xi), vector(x),
+                                     vector(commanded), vector(applied))
 
     def traces(self, t, xi, x, signals) -> dict:
         """The force errors eFi = Fi − F̄id and the estimates M̂, Î, β̂ei."""

@@ -12,8 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from suspctl.kernels import jitable
 
-def valve_opening(flow: np.ndarray, force: np.ndarray, *, area: float, valve_constant: float,
+
+@jitable
+def valve_opening(flow: np.ndarray, force: np.ndarray, area: float, valve_constant: float,
                   supply_pressure: float, min_drop: float) -> np.ndarray:
     """x_v (m) for the flow terms ``flow`` at the forces ``force`` (N), one per valve."""
     drop = supply_pressure - np.sign(flow) * force / area
