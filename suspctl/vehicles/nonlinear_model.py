@@ -3,6 +3,11 @@
 Coordinates are measured from the static equilibrium, so gravity does not appear in the
 right-hand side; the static tire loads enter only as the limits of the tire-load ratios.
 Road inputs arrive per wheel as displacement zr and velocity żr (see RoadProfile).
+
+A model with compiled kernels also offers ``kernel()`` (its ``rhs``) and
+``stroke_parameters``, the array of its stroke velocity in kernels
+(:mod:`suspctl.vehicles.stroke_rates`), which an actuator across the stroke needs to run
+compiled.
 """
 
 from __future__ import annotations
