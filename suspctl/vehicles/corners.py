@@ -119,6 +119,10 @@ def _offsets(p):
         arms + n_c * n_q + n_c
 
 
+STROKES = 1.0
+"""What marks a stroke-velocity array (:mod:`.stroke_rates`) as (★)'s :func:`strokes`."""
+
+
 @jitable
 def strokes(p, x, dy, dyd):
     """Δy = T q̃ and Δẏ = T q̃̇ (q̃ = q with sin q for the angles, q̃̇ = cos q·q̇ there) of
@@ -350,10 +354,9 @@ class CornerModel:
 
     @cached_property
     def stroke_parameters(self) -> np.ndarray:
-        """Δẏ's array for the kernels that need it (:mod:`.stroke_rates`)."""
-        from suspctl.vehicles.stroke_rates import corner_strokes  # it imports this module
-
-        return corner_strokes(self.kernel_parameters)
+        """Δẏ's array for the kernels that need it (:mod:`.stroke_rates`): [STROKES, the
+        kernel parameters]."""
+        return np.concatenate([[STROKES], self.kernel_parameters]).astype(float)
 
     # -- signals -----------------------------------------------------------------------------
     def static_tire_loads(self) -> np.ndarray:

@@ -2,8 +2,10 @@
 (the electro-hydraulic actuator (7.3) and the valve laws of Ch. 7): the vehicle's own
 equation over the array its ``stroke_parameters`` give, one of
 
-- [0, n_a, Cv (n_a × n, row-major)]: a linear plant's stroke-velocity rows, Δẏ = Cv x;
-- [1, the corner model's kernel parameters]: (★)'s Δẏ = T q̃̇ (:func:`.corners.strokes`).
+- [:data:`LINEAR`, n_a, Cv (n_a × n, row-major)]: a linear plant's stroke-velocity rows,
+  Δẏ = Cv x;
+- [:data:`.corners.STROKES`, the corner model's kernel parameters]: (★)'s Δẏ = T q̃̇
+  (:func:`.corners.strokes`, the array of ``CornerModel.stroke_parameters``).
 """
 
 from __future__ import annotations
@@ -11,23 +13,22 @@ from __future__ import annotations
 import numpy as np
 
 from suspctl.kernels import dot, jitable
-from suspctl.vehicles.corners import strokes
+from suspctl.vehicles.corners import STROKES, strokes
+
+
+LINEAR = 0.0
+"""What marks an array of linear rows."""
 
 
 def linear_strokes(rows: np.ndarray) -> np.ndarray:
     """The array of Δẏ = Cv x for the rows Cv (n_a, n)."""
-    return np.concatenate([[0.0, rows.shape[0]], np.ravel(rows)]).astype(float)
-
-
-def corner_strokes(vehicle: np.ndarray) -> np.ndarray:
-    """The array of a corner model's Δẏ, from its kernel parameters."""
-    return np.concatenate([[1.0], vehicle]).astype(float)
+    return np.concatenate([[LINEAR, rows.shape[0]], np.ravel(rows)]).astype(float)
 
 
 @jitable
 def stroke_velocity(q, x):
     """Δẏ (n_a,) (m/s) at the state x."""
-    if q[0] == 0.0:
+    if q[0] != STROKES:
         n_a = int(q[1])
         return dot(q[2:2 + n_a * x.size].reshape(n_a, x.size), x)
     vehicle = q[1:]
