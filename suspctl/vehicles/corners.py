@@ -119,6 +119,10 @@ def _offsets(p):
         arms + n_c * n_q + n_c
 
 
+STROKES = 1.0
+"""What marks a stroke-velocity array (:mod:`.stroke_rates`) as (★)'s :func:`strokes`."""
+
+
 @jitable
 def strokes(p, x, dy, dyd):
     """Δy = T q̃ and Δẏ = T q̃̇ (q̃ = q with sin q for the angles, q̃̇ = cos q·q̇ there) of
@@ -347,6 +351,12 @@ class CornerModel:
     def stroke_velocity(self, x: np.ndarray) -> np.ndarray:
         """Δẏ across each corner's actuator (m/s) at the state x (n,)."""
         return compiled(_all_strokes)(self.kernel_parameters, vector(x).reshape(1, -1))[1][0]
+
+    @cached_property
+    def stroke_parameters(self) -> np.ndarray:
+        """Δẏ's array for the kernels that need it (:mod:`.stroke_rates`): [STROKES, the
+        kernel parameters]."""
+        return np.concatenate([[STROKES], self.kernel_parameters]).astype(float)
 
     # -- signals -----------------------------------------------------------------------------
     def static_tire_loads(self) -> np.ndarray:
