@@ -43,9 +43,9 @@ def _summary_table(m: dict, stationary: frozenset[str]) -> Table | None:
             if "@" not in key:
                 measured.append((m["controllers"][c]["label"], key,
                                  common_measures(run, m["signals"], key in stationary)))
-    columns = [label for label in _COLUMNS if any(x[label] is not None for *_, x in measured)]
     if not measured:
         return None
+    columns = [label for label in _COLUMNS if any(x[label] is not None for *_, x in measured)]
     return Table(["suspension", "input"] + columns,
                  [[c, key] + [fmt(x[label]) for label in columns] for c, key, x in measured],
                  m.get("title", ""))

@@ -75,24 +75,18 @@ def values(metrics: dict, path: str, key: str) -> Leaves:
 def _controller_leaves(metrics: dict, s: PlotSeries, c: str,
                        key: str) -> tuple[Leaves, Leaves] | str:
     """(x, y) leaves of the series for controller c, or why it is skipped."""
-    controller = metrics["controllers"].get(c)
-    if controller is None:
+    if c not in metrics["controllers"]:
         field = "controllers" if s.controllers else "per_controller"
         raise ExperimentError(f"no controller {c!r}", key=f"{key}.{field}")
-    try:
-        return _leaves_of(metrics, s, key, c)
-    except ExperimentError:
-        if Status(controller["status"]).usable:
-            raise
-        return controller["status"]
+    return _resolved(metrics, s, key, c=c)
 
 
 _DESIGN = re.compile(r"^(.*?controllers\.[^.]+)\.")
 
 
 def _unusable(metrics: dict, *paths: str) -> str | None:
-    """The status of the design a path reads (a sweep point's, ``sweep.points.p.controllers.c``)
-    when that design is infeasible or failed, else None."""
+    """The status of the design a path reads (``controllers.c`` or a sweep point's,
+    ``sweep.points.p.controllers.c``) when that design is infeasible or failed, else None."""
     for path in paths:
         m = _DESIGN.match(path)
         try:
@@ -104,15 +98,36 @@ def _unusable(metrics: dict, *paths: str) -> str | None:
     return None
 
 
+def _paths(s: PlotSeries, c: str | None, k: str | None) -> tuple[str, str]:
+    """The series' x and y paths, ``{c}`` replaced by controller c and ``{k}`` by the key
+    k if given."""
+    out = []
+    for path in (s.x, s.y):
+        path = path if c is None else path.replace("{c}", c)
+        out.append(path if k is None else path.replace("{k}", k))
+    return out[0], out[1]
+
+
+def _resolved(metrics: dict, s: PlotSeries, key: str, c: str | None = None,
+              k: str | None = None) -> tuple[Leaves, Leaves] | str:
+    """(x, y) leaves of the series, or the status of the infeasible (or failed) design
+    whose missing checks leave a path unresolved — controller c's, or the one a path
+    reads: then the line is skipped."""
+    try:
+        return _leaves_of(metrics, s, key, c, k)
+    except ExperimentError:
+        status = _unusable(metrics, *_paths(s, c, k), *([f"controllers.{c}."] if c else []))
+        if status is None:
+            raise
+        return status
+
+
 def _leaves_of(metrics: dict, s: PlotSeries, key: str, c: str | None = None,
                k: str | None = None) -> tuple[Leaves, Leaves]:
-    """(x, y) leaves of the series, ``{c}`` replaced by controller c and ``{k}`` by the
-    key k if given; a path that does not resolve is an ExperimentError naming the key of
-    its axis."""
+    """(x, y) leaves of the series (:func:`_paths`); a path that does not resolve is an
+    ExperimentError naming the key of its axis."""
     out = []
-    for axis in ("x", "y"):
-        path = getattr(s, axis) if c is None else getattr(s, axis).replace("{c}", c)
-        path = path if k is None else path.replace("{k}", k)
+    for axis, path in zip(("x", "y"), _paths(s, c, k)):
         try:
             out.append(values(metrics, path, f"{key}.{axis}"))
         except KeyError as missing:
@@ -163,14 +178,11 @@ def _series(metrics: dict, s: PlotSeries, key: str) -> tuple[list[tuple[str, lis
     elif s.per_key:
         for k in s.per_key:
             label = (s.label or "{k}").replace("{k}", k)
-            try:
-                points = _pairs(*_leaves_of(metrics, s, key, k=k), key)
-            except ExperimentError:
-                status = _unusable(metrics, s.x.replace("{k}", k), s.y.replace("{k}", k))
-                if status is None:
-                    raise
-                skipped.append(f"{label} ({status})")
+            got = _resolved(metrics, s, key, k=k)
+            if isinstance(got, str):
+                skipped.append(f"{label} ({got})")
                 continue
+            points = _pairs(*got, key)
             if points:
                 lines.append((label, points))
             else:

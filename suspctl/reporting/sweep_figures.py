@@ -10,7 +10,7 @@ import re
 
 import numpy as np
 
-from suspctl.artifacts.study import Study
+from suspctl.artifacts.study import Study, achieved
 from suspctl.reporting.figures import _LINE_STYLES, _MARKERS, _STYLE, _png, plt
 from suspctl.reporting.order import as_listed
 from suspctl.vehicles.signals import Signal
@@ -90,8 +90,7 @@ def _one_parameter(sweep, published, labels, meta, perf) -> list[Figure]:
                          if c in pt["controllers"]} - {None}
                 norms |= found
                 name = NORMS[found.pop()][0] if len(found) == 1 else "norm γ bounds"
-                xa, ya = _series(sweep, c, lambda p, c: p["controllers"][c]["certificate"]
-                                 .get("achieved_for_gamma"))
+                xa, ya = _series(sweep, c, lambda p, c: achieved(p["controllers"][c]))
                 ax.plot(xa, ya, color=f"C{i % 10}", ls="--", marker="x", ms=3,
                         label=f"achieved {name}, {labels.get(c, c)}")
         book = []
