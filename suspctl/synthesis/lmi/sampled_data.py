@@ -55,7 +55,6 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections import OrderedDict
 from dataclasses import replace
 from itertools import product
 from typing import Literal
@@ -70,10 +69,10 @@ from suspctl.controllers.linear import LinearController
 from suspctl.actuators.sampled import SampledSpec
 from suspctl.artifacts.design import Design, LmiRecord, Status
 from suspctl.errors import ExperimentError
-from suspctl.fingerprint import digest
 from suspctl.evaluation.sampled_stability import sampled_certificate
 from suspctl.synthesis.base import given_once
 from suspctl.synthesis.lmi.design import LmiDesignSpec, lmi_margins
+from suspctl.synthesis.lmi.kept_programs import KeptPrograms
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data
 from suspctl.synthesis.lmi.program import LmiProgram, Outcome
 from suspctl.vehicles.linear_plant import LinearPlant
@@ -87,7 +86,7 @@ BISECTION_RTOL = 1e-4
 """Relative width at which the bisection stops (γ then within 1e-4 of the smallest)."""
 KEPT_PROGRAMS = 8
 """Compiled programs a process keeps (:func:`compiled_program`)."""
-_KEPT: OrderedDict[str, tuple] = OrderedDict()
+_KEPT = KeptPrograms(KEPT_PROGRAMS)
 
 
 def _he(M):
@@ -191,24 +190,20 @@ def compiled_program(vertices: dict[str, DesignData], ref: DesignData, eps: floa
     KEPT_PROGRAMS), so the designs of a sweep over h are canonicalised once; each solve
     applies its √h to the same canonical form, so a design's numbers do not depend on
     whether its program was built for it or kept from another."""
-    key = digest({"vertices": {k: dataclasses.asdict(d) for k, d in vertices.items()},
-                  "epsilon": eps, "rho": rho, "fixed_gain": K_fixed})
-    if key in _KEPT:
-        _KEPT.move_to_end(key)
-        return _KEPT[key]
-    n, m_u, m_w = ref.A.shape[0], ref.B.shape[1], ref.Bw.shape[1]
-    P = cp.Variable((n, n), symmetric=True)
-    v = {"P": P, "Q": cp.Variable((n, n), symmetric=True), "g": cp.Variable(nonneg=True),
-         "Kb": (cp.Variable((m_u, n)) if K_fixed is None else ref.scaled_gain(K_fixed) @ P),
-         "S": {k: cp.Variable((2 * n + m_w, n)) for k in vertices}}
-    root_h = cp.Parameter(nonneg=True)
-    prog = LmiProgram(keep=True)
-    for name, M in blocks(vertices, v, root_h, eps, rho, cp.bmat).items():
-        prog.negative(name, M)
-    _KEPT[key] = (prog, v, root_h)
-    while len(_KEPT) > KEPT_PROGRAMS:
-        _KEPT.popitem(last=False)
-    return _KEPT[key]
+    def build():
+        n, m_u, m_w = ref.A.shape[0], ref.B.shape[1], ref.Bw.shape[1]
+        P = cp.Variable((n, n), symmetric=True)
+        v = {"P": P, "Q": cp.Variable((n, n), symmetric=True), "g": cp.Variable(nonneg=True),
+             "Kb": (cp.Variable((m_u, n)) if K_fixed is None else ref.scaled_gain(K_fixed) @ P),
+             "S": {k: cp.Variable((2 * n + m_w, n)) for k in vertices}}
+        root_h = cp.Parameter(nonneg=True)
+        prog = LmiProgram(keep=True)
+        for name, M in blocks(vertices, v, root_h, eps, rho, cp.bmat).items():
+            prog.negative(name, M)
+        return prog, v, root_h
+
+    return _KEPT.get({"vertices": {k: dataclasses.asdict(d) for k, d in vertices.items()},
+                      "epsilon": eps, "rho": rho, "fixed_gain": K_fixed}, build)
 
 
 class SampledDataHinfSpec(LmiDesignSpec):
