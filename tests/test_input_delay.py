@@ -121,6 +121,20 @@ def test_search_records_gamma_at_every_scalar(plant):
     assert all(label.endswith(")") for label in a.extras["search_labels"].values())
 
 
+def test_a_kept_program_gives_the_design_a_fresh_one_does(plant):
+    """The (α, β2) grid shares one compiled program per time unit (αT0, β2T0 Parameters):
+    a point solved on the kept program is the one its own program gives, to the last bit."""
+    from suspctl.synthesis.lmi import input_delay
+
+    input_delay._KEPT.clear()
+    kept = _design(plant, beta2=[3.0, 10.0])
+    assert len(input_delay._KEPT) == 1
+    input_delay._KEPT.clear()
+    fresh = _design(plant, beta2=[10.0])
+    assert kept.extras["search"][1]["gamma"] == fresh.gamma
+    assert kept.extras["search"][0]["gamma"] != fresh.gamma
+
+
 def test_only_the_ratio_of_beta2_to_beta1_matters(finite, plant):
     """Compared at phase 1's optimum: the centring may relax the two by different backoffs."""
     scaled = _design(plant, beta1=10.0, beta2=[100.0])
@@ -145,7 +159,8 @@ def test_printed_constraints_bind_nothing_in_the_finite_frequency_theorem(finite
     v.update(Yb=cp.Variable((4, 4)), Kb=cp.Variable((1, 4)), g=cp.Variable(nonneg=True))
     v["Ps"] = v["P2"] + v.pop("P")
     prog = LmiProgram()
-    for name, M in blocks(d, v, bmat=cp.bmat, **spec._in_time_unit(T0, 10.0, 10.0)).items():
+    for name, M in blocks(d, v, bmat=cp.bmat, alpha=10.0 * T0, beta2=10.0 * T0,
+                          **spec._in_time_unit(T0)).items():
         prog.negative(name, M)
     outcome = prog.solve(v["g"], "CLARABEL")
     assert outcome.status == "optimal"

@@ -57,7 +57,7 @@ minimum over the other variables is the γ that K certifies, searched over the s
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import asdict, replace
 from itertools import product
 from typing import Literal
 
@@ -72,8 +72,9 @@ from suspctl.actuators.delayed import DelayedSpec
 from suspctl.artifacts.design import Bound, Table
 from suspctl.synthesis.base import given_once
 from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
+from suspctl.synthesis.lmi.kept_programs import KeptPrograms
 from suspctl.synthesis.lmi.problem_data import DesignData
-from suspctl.synthesis.lmi.program import solve_blocks
+from suspctl.synthesis.lmi.program import LmiProgram, Outcome, variable_values
 
 SEARCH_LABELS = {"alpha": "α (1/s)", "beta1": "β1 (–)", "beta2": "β2 (1/s)",
                  "time_unit": "time unit T0 (s)"}
@@ -86,6 +87,11 @@ MAX_GRID = 64
 solves of a few tenths of a second)."""
 GRID = [1.0, 3.0, 10.0, 30.0, 100.0]
 """The default candidates of α and β2 (1/s): γ varies from 2.3 to 29 over them (d = 5 ms)."""
+
+KEPT_PROGRAMS = 8
+"""Compiled programs a process keeps (:meth:`InputDelayHinfSpec.program`): one per design
+and time unit T0."""
+_KEPT = KeptPrograms(KEPT_PROGRAMS)
 
 _POSITIVE = ("P1", "R1", "S1", "P2", "R2", "S2", "Q", "R3", "S3")
 _TIME_POWER = {"Yb": 2, "Kb": 2, "Q": 2, "Ps": 3, "P1": 3, "P2": 3,
@@ -226,15 +232,15 @@ class InputDelayHinfSpec(LmiDesignSpec):
             raise ValueError("the entire-frequency (6.32) is itself the dissipation inequality")
         return self
 
-    def _in_time_unit(self, T0: float, alpha: float, beta2: float) -> dict:
-        """The arguments of :func:`blocks` with time in units of T0: ẋ → T0 ẋ turns
-        (6.5)–(6.8) into the same inequalities of the time-scaled system (a congruence),
-        with Y → Y/T0² (so α → αT0, β2 → β2T0) and ρ → ρ/T0 (the functional is V/T0)."""
+    def _in_time_unit(self, T0: float) -> dict:
+        """The arguments of :func:`blocks` but α and β2 with time in units of T0: ẋ → T0 ẋ
+        turns (6.5)–(6.8) into the same inequalities of the time-scaled system (a
+        congruence), with Y → Y/T0² (so α → αT0, β2 → β2T0) and ρ → ρ/T0 (the functional
+        is V/T0)."""
         band = (None if self.frequency == "entire"
                 else tuple(2 * np.pi * f * T0 for f in self.band_hz))
-        return {"delay": self.delay / T0, "alpha": alpha * T0, "beta1": self.beta1,
-                "beta2": beta2 * T0, "band": band, "reachable_set": self.reachable_set,
-                "rho": self.rho / T0}
+        return {"delay": self.delay / T0, "beta1": self.beta1, "band": band,
+                "reachable_set": self.reachable_set, "rho": self.rho / T0}
 
     def solve(self, d: DesignData) -> Solution:
         tried, best = [], None
@@ -279,26 +285,47 @@ class InputDelayHinfSpec(LmiDesignSpec):
         band = tuple(self.band_hz) if self.frequency == "finite" else None
         return certify_delayed(loop, float(np.sqrt(values["g"])), band)
 
-    def _solve_at(self, d: DesignData, T0: float, alpha: float, beta2: float):
+    def program(self, d: DesignData, T0: float) -> tuple[LmiProgram, dict, dict]:
+        """Theorem 6.4's program on the scaled data ``d`` with time in units of T0, αT0 and
+        β2T0 cvxpy Parameters: (program, variables, {"alpha", "beta2"} Parameters). Kept
+        (kept_programs.py), so the (α, β2) grid and its centring steps are canonicalised
+        once per time unit. The printed finite-frequency version has no P̄2 variable
+        ((6.32) holds only Ps = P̄2 + P̄)."""
+        args = self._in_time_unit(T0)
+
+        def build():
+            n, m_u = d.A.shape[0], d.B.shape[1]
+            names = ["P1", "R1", "S1", "R2", "S2"]
+            names += (["P2"] if self.frequency == "entire" else ["Ps", "Q"]
+                      + (["P2", "R3", "S3"] if self.reachable_set == "dissipative" else []))
+            v = {name: cp.Variable((n, n), symmetric=True) for name in names}
+            v["Yb"] = cp.Variable((n, n))
+            v["Kb"] = (self.scaled_fixed_gain(d) @ v["Yb"].T if self.fixed_gain is not None
+                       else cp.Variable((m_u, n)))
+            v["g"] = cp.Variable(nonneg=True)
+            scalars = {"alpha": cp.Parameter(nonneg=True), "beta2": cp.Parameter(nonneg=True)}
+            prog = LmiProgram(keep=True)
+            for name, M in blocks(d, v, bmat=cp.bmat, **args, **scalars).items():
+                prog.negative(name, M)
+            return prog, v, scalars
+
+        return _KEPT.get({"data": asdict(d), "time_unit": T0, **args,
+                          "fixed_gain": self.fixed_gain}, build)
+
+    def _solve_at(self, d: DesignData, T0: float, alpha: float,
+                  beta2: float) -> tuple[Outcome, dict]:
         """One solve at given scalars, time in units of T0; the printed finite-frequency
-        version has no P̄2 variable ((6.32) holds only Ps = P̄2 + P̄) and gets one after."""
-        args = self._in_time_unit(T0, alpha, beta2)
+        version gets its P̄2 after (:func:`printed_p2`)."""
         d = replace(d, A=T0 * d.A, B=T0 * d.B, Bw=T0 * d.Bw)
-        n, m_u = d.A.shape[0], d.B.shape[1]
-        names = ["P1", "R1", "S1", "R2", "S2"]
-        names += (["P2"] if self.frequency == "entire" else ["Ps", "Q"]
-                  + (["P2", "R3", "S3"] if self.reachable_set == "dissipative" else []))
-        v = {name: cp.Variable((n, n), symmetric=True) for name in names}
-        v["Yb"] = cp.Variable((n, n))
-        v["Kb"] = (self.scaled_fixed_gain(d) @ v["Yb"].T if self.fixed_gain is not None
-                   else cp.Variable((m_u, n)))
-        v["g"] = cp.Variable(nonneg=True)
-        outcome, values = solve_blocks(blocks(d, v, bmat=cp.bmat, **args), v, self.solver_name)
-        if not values:
+        prog, v, scalars = self.program(d, T0)
+        scalars["alpha"].value, scalars["beta2"].value = alpha * T0, beta2 * T0
+        outcome = prog.solve(v["g"], self.solver_name)
+        if outcome.status != "optimal":
             return outcome, {}
+        values = variable_values(v)
         values["K"] = values["Kb"] @ np.linalg.inv(values["Yb"].T)
         if "P2" not in values:
-            values["P2"] = printed_p2(d, values, args["rho"])
+            values["P2"] = printed_p2(d, values, self.rho / T0)
         values["scalars"] = (T0, alpha, beta2)
         return outcome, values
 
@@ -310,4 +337,5 @@ class InputDelayHinfSpec(LmiDesignSpec):
              if k in _TIME_POWER and k != "Kb"}
         v["Kb"] = d.su * values["Kb"] @ d.Tx.T / T0 ** _TIME_POWER["Kb"]
         v["g"] = values["g"]
-        return blocks(raw, v, bmat=np.block, **self._in_time_unit(1.0, alpha, beta2))
+        return blocks(raw, v, bmat=np.block, alpha=alpha, beta2=beta2,
+                      **self._in_time_unit(1.0))

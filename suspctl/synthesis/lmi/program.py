@@ -217,6 +217,11 @@ def solve_blocks(blocks: dict, variables: dict, solver: str) -> tuple[Outcome, d
     outcome = prog.solve(variables["g"], solver)
     if outcome.status != "optimal":
         return outcome, {}
+    return outcome, variable_values(variables)
+
+
+def variable_values(variables: dict) -> dict:
+    """The solved values of ``variables`` (as :func:`solve_blocks` gives them)."""
     values = {k: np.asarray(x.value).reshape(x.shape) for k, x in variables.items()}
     values["g"] = float(values["g"])
-    return outcome, values
+    return values
