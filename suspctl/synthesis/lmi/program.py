@@ -75,10 +75,10 @@ def sym(M):
 
 class LmiProgram:
     def __init__(self, keep: bool = False):
-        """``keep``: keep the problems of both phases (the centring's bound on γ² a
-        Parameter) for the next :meth:`solve`, so that a program whose blocks hold cvxpy
-        Parameters is canonicalised once and solved again for other values of them (the
-        sampling period of a sweep over h, Sect. 6.2)."""
+        """``keep``: keep the problem of phase 1 too (the centring's is kept in any case)
+        for the next :meth:`solve`, so that a program whose blocks hold cvxpy Parameters
+        is canonicalised once and solved again for other values of them (the sampling
+        period of a sweep over h, Sect. 6.2; α and β2 of Sect. 6.1)."""
         self.constraints: list = []
         self.blocks: dict[str, tuple[cp.Expression, int]] = {}
         self.keep = keep
@@ -181,19 +181,17 @@ class LmiProgram:
         return -max(self.margins().values())
 
     def _centre(self, objective, best: float, backoff: float, solver: str):
-        """Maximise the common margin t with γ² ≤ best·(1 + backoff)."""
-        if "centre" in self._kept:
-            problem, t, bound = self._kept["centre"]
-            bound.value = best * (1 + backoff)
-        else:
-            t = cp.Variable()
-            bound = (cp.Parameter(nonneg=True, value=best * (1 + backoff)) if self.keep
-                     else best * (1 + backoff))
+        """Maximise the common margin t with γ² ≤ best·(1 + backoff). The problem, its
+        bound a Parameter, is built once per program: the backoffs tried in turn (as many
+        as 20 on Sect. 3.2's Σ1) are canonicalised once."""
+        if "centre" not in self._kept:
+            t, bound = cp.Variable(), cp.Parameter(nonneg=True)
             centred = [M << -t * np.eye(M.shape[0]) if sign < 0
                        else M >> t * np.eye(M.shape[0]) for M, sign in self.blocks.values()]
             problem = cp.Problem(cp.Maximize(t), centred + [objective <= bound, t <= 1])
-            if self.keep:
-                self._kept["centre"] = (problem, t, bound)
+            self._kept["centre"] = (problem, t, bound)
+        problem, t, bound = self._kept["centre"]
+        bound.value = best * (1 + backoff)
         problem.solve(solver=solver)
         return problem, t
 
