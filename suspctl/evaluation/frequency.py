@@ -24,13 +24,24 @@ from scipy.optimize import minimize_scalar
 from suspctl.controllers.closed_loop import ClosedLoop
 
 
+RESPONSE_CHUNK = 1024
+"""Frequencies solved at once by :func:`response`: the H2 integral's 50 000 would need
+arrays of 50 000 n×n complex matrices (157 MB at n = 14), whose allocation costs more than
+the solves; each frequency's solve is the same in a chunk as in one batch."""
+
+
 def response(cl: ClosedLoop, output: str, f_hz: np.ndarray) -> np.ndarray:
     """G(j2πf) of w → output, shape (F, n_out, n_w)."""
     C, F = cl.C[output], cl.F[output]
     n = cl.A.shape[0]
-    s = 2j * np.pi * np.asarray(f_hz, dtype=float)
-    X = np.linalg.solve(s[:, None, None] * np.eye(n) - cl.A, np.broadcast_to(cl.Bw, (s.size,) + cl.Bw.shape))
-    return C @ X + F
+    f_hz = np.asarray(f_hz, dtype=float)
+    G = np.empty((f_hz.size, C.shape[0], cl.Bw.shape[1]), dtype=complex)
+    for i in range(0, f_hz.size, RESPONSE_CHUNK):
+        s = 2j * np.pi * f_hz[i:i + RESPONSE_CHUNK]
+        X = np.linalg.solve(s[:, None, None] * np.eye(n) - cl.A,
+                            np.broadcast_to(cl.Bw, (s.size,) + cl.Bw.shape))
+        G[i:i + RESPONSE_CHUNK] = C @ X + F
+    return G
 
 
 def sigma_max(cl: ClosedLoop, output: str, f_hz: np.ndarray) -> np.ndarray:
