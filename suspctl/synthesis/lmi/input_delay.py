@@ -72,7 +72,7 @@ from suspctl.actuators.delayed import DelayedSpec
 from suspctl.artifacts.design import Bound, Table
 from suspctl.synthesis.base import given_once
 from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
-from suspctl.synthesis.lmi.kept_programs import KeptPrograms
+from suspctl.synthesis.kept import Kept
 from suspctl.synthesis.lmi.problem_data import DesignData
 from suspctl.synthesis.lmi.program import LmiProgram, Outcome, variable_values
 
@@ -91,7 +91,7 @@ GRID = [1.0, 3.0, 10.0, 30.0, 100.0]
 KEPT_PROGRAMS = 8
 """Compiled programs a process keeps (:meth:`InputDelayHinfSpec.program`): one per design
 and time unit T0."""
-_KEPT = KeptPrograms(KEPT_PROGRAMS)
+_KEPT = Kept(KEPT_PROGRAMS)
 
 _POSITIVE = ("P1", "R1", "S1", "P2", "R2", "S2", "Q", "R3", "S3")
 _TIME_POWER = {"Yb": 2, "Kb": 2, "Q": 2, "Ps": 3, "P1": 3, "P2": 3,
@@ -288,7 +288,7 @@ class InputDelayHinfSpec(LmiDesignSpec):
     def program(self, d: DesignData, T0: float) -> tuple[LmiProgram, dict, dict]:
         """Theorem 6.4's program on the scaled data ``d`` with time in units of T0, αT0 and
         β2T0 cvxpy Parameters: (program, variables, {"alpha", "beta2"} Parameters). Kept
-        (kept_programs.py), so the (α, β2) grid and its centring steps are canonicalised
+        (synthesis/kept.py), so the (α, β2) grid and its centring steps are canonicalised
         once per time unit. The printed finite-frequency version has no P̄2 variable
         ((6.32) holds only Ps = P̄2 + P̄)."""
         args = self._in_time_unit(T0)

@@ -72,7 +72,7 @@ from suspctl.errors import ExperimentError
 from suspctl.evaluation.sampled_stability import sampled_certificate
 from suspctl.synthesis.base import given_once
 from suspctl.synthesis.lmi.design import LmiDesignSpec, lmi_margins
-from suspctl.synthesis.lmi.kept_programs import KeptPrograms
+from suspctl.synthesis.kept import Kept
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data
 from suspctl.synthesis.lmi.program import LmiProgram, Outcome
 from suspctl.vehicles.linear_plant import LinearPlant
@@ -86,7 +86,7 @@ BISECTION_RTOL = 1e-4
 """Relative width at which the bisection stops (γ then within 1e-4 of the smallest)."""
 KEPT_PROGRAMS = 8
 """Compiled programs a process keeps (:func:`compiled_program`)."""
-_KEPT = KeptPrograms(KEPT_PROGRAMS)
+_KEPT = Kept(KEPT_PROGRAMS)
 
 
 def _he(M):

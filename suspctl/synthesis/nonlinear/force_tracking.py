@@ -18,14 +18,19 @@ import numpy as np
 from pydantic import model_validator
 
 from suspctl.actuators.hydraulic_spec import ElectroHydraulicSpec
+from suspctl.artifacts.certificate import Certificate
 from suspctl.artifacts.design import Design, Law
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.certificate import certify
 from suspctl.section import Positive
 from suspctl.synthesis.base import ControllerSpec
+from suspctl.synthesis.kept import Kept
 from suspctl.synthesis.lmi.virtual_force import VirtualForceHinfSpec
 from suspctl.vehicles.signals import Kind
+
+_STEP1 = Kept(4)
+"""Step-1 designs a process keeps (:meth:`ForceTrackingSpec.step1`)."""
 
 
 class ForceTrackingSpec(ControllerSpec):
@@ -61,9 +66,25 @@ class ForceTrackingSpec(ControllerSpec):
         Step-1 design (each design defines them)."""
         raise NotImplementedError
 
+    def step1(self, plants, limits) -> tuple[Design, Certificate | None]:
+        """Step 1's design and the certificate of its loop with F = Fa = H x, kept
+        (synthesis/kept.py): both laws of an experiment share them."""
+        spec = VirtualForceHinfSpec(type="virtual_force_hinf", sigma=self.sigma,
+                                    force_bound=self.force_bound)
+
+        def build():
+            step1 = spec.design(plants, limits)
+            if not step1.usable:
+                return step1, None
+            loop = close_loop(plants.nominal, LinearController.static(step1.gain))
+            return step1, certify(loop, step1.gamma, step1.bound)
+
+        return _STEP1.get({"step1": spec.model_dump(mode="json"),
+                           "vehicle": plants.spec.model_dump(mode="json"),
+                           "limits": limits.model_dump(mode="json")}, build)
+
     def design(self, plants, limits, **kw) -> Design:
-        step1 = VirtualForceHinfSpec(type="virtual_force_hinf", sigma=self.sigma,
-                                     force_bound=self.force_bound).design(plants, limits)
+        step1, certificate = self.step1(plants, limits)
         if not step1.usable:
             return Design(self.type, step1.status, bound=step1.bound, lmi=step1.lmi)
         plant = plants.nominal
@@ -73,8 +94,6 @@ class ForceTrackingSpec(ControllerSpec):
         loop = {"H": H, "A": plant.A, "B": plant.B, "C2": C2, "area": eh.area,
                 "supply_pressure": eh.supply_pressure, "min_drop": self.min_drop}
         parameters = {**loop, **self.law_parameters(plant, step1)}
-        certificate = certify(close_loop(plant, LinearController.static(H)), step1.gamma,
-                              step1.bound)
         extras = {k: v for k, v in step1.extras.items() if k != "frequency_response"}
         return Design(self.type, step1.status, gamma=step1.gamma, bound=step1.bound,
                       law=Law(self.law_kind, parameters), lmi=step1.lmi,
