@@ -116,6 +116,22 @@ def test_the_regularised_virtual_force_is_certified(regularised):
     assert np.linalg.eigvalsh(Acl.T @ P + P @ Acl).max() < 0
 
 
+def test_both_force_tracking_laws_share_one_step1_with_the_virtual_force_design(regularised):
+    """Step 1 is kept in the process (synthesis/kept.py): the ARC and backstepping designs
+    solve the virtual-force LMIs once between them, and give the H that design gives."""
+    from suspctl.synthesis.nonlinear import force_tracking
+
+    force_tracking._STEP1.clear()
+    arc = synthesize(VEHICLE, LIMITS, spec("arc"))
+    assert len(force_tracking._STEP1) == 1
+    backstepping = synthesize(VEHICLE, LIMITS, spec("backstepping"))
+    assert len(force_tracking._STEP1) == 1
+    for d in (arc, backstepping):
+        assert d.gamma == regularised.gamma
+        np.testing.assert_array_equal(d.law.parameters["H"], regularised.gain)
+        assert d.certificate.hinf == regularised.certificate.hinf
+
+
 def test_the_bounds_hold_on_the_reachable_set(regularised):
     """On xᵀPx ≤ σ: max |Δy_i| = √(σ c_i P⁻¹ c_iᵀ) ≤ y_max (7.32), max |H_j x| ≤ umax (F)."""
     d = regularised

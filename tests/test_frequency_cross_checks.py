@@ -4,6 +4,8 @@ scales of 1e10 (SLICOT is given the balanced realisation)."""
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import control
 import numpy as np
 import pytest
@@ -28,6 +30,21 @@ def ill_scaled() -> control.StateSpace:
     Ti = np.linalg.inv(T)
     return control.ss(Ti @ A @ T, Ti @ np.array([[0.0], [1.0]]), np.array([[1.0, 0.0]]) @ T,
                       [[0.0]])
+
+
+def test_the_response_in_chunks_is_the_response_at_each_frequency():
+    """evaluation.frequency.response solves RESPONSE_CHUNK frequencies at a time: over
+    several chunks it is G(j2πf) = C (j2πf I − A)⁻¹ Bw + F at every f."""
+    rng = np.random.default_rng(0)
+    A = rng.normal(size=(5, 5)) - 5 * np.eye(5)
+    Bw, C, F = rng.normal(size=(5, 2)), rng.normal(size=(3, 5)), rng.normal(size=(3, 2))
+    cl = SimpleNamespace(A=A, Bw=Bw, C={"y": C}, F={"y": F})  # what response reads
+    f = np.geomspace(1e-2, 1e3, 2 * frequency.RESPONSE_CHUNK + 7)
+    G = frequency.response(cl, "y", f)
+    assert G.shape == (f.size, 3, 2)
+    for i in (0, frequency.RESPONSE_CHUNK - 1, frequency.RESPONSE_CHUNK, f.size - 1):
+        expected = C @ np.linalg.solve(2j * np.pi * f[i] * np.eye(5) - A, Bw) + F
+        np.testing.assert_allclose(G[i], expected, rtol=1e-12)
 
 
 def test_balancing_keeps_the_frequency_response():
