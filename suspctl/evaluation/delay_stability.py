@@ -21,13 +21,16 @@ LMI, each quantity computed two ways:
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.frequency import band_two_ways, hinf_two_ways
 from suspctl.vehicles.linear_plant import LinearPlant
+
+if TYPE_CHECKING:
+    import control
 
 PADE_SECTIONS = 16
 """N: [2/2] sections of the Padé cascade (phase error < 1e-6 rad below f = N/(10 d))."""
@@ -120,6 +123,8 @@ def _pade_section(tau: float) -> tuple[np.ndarray, ...]:
 
 def pade_delay(delay: float, m: int, sections: int = PADE_SECTIONS) -> control.StateSpace:
     """e^{−sd} on each of m channels as N [2/2] sections of delay d/N in series."""
+    import control  # on first use (module doc of evaluation/frequency.py)
+
     one = control.ss(*_pade_section(delay / sections))
     chain = one
     for _ in range(sections - 1):
@@ -129,6 +134,8 @@ def pade_delay(delay: float, m: int, sections: int = PADE_SECTIONS) -> control.S
 
 def pade_loop(loop: DelayedLoop, output: str, sections: int = PADE_SECTIONS) -> control.StateSpace:
     """The rational loop w → output with the delay replaced by the Padé cascade."""
+    import control  # on first use (module doc of evaluation/frequency.py)
+
     m = loop.B.shape[1]
     P = pade_delay(loop.delay, m, sections)
     Ap, Bp, Cp, Dp = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (P.A, P.B, P.C, P.D))

@@ -14,14 +14,16 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
-from scipy.integrate import trapezoid
 from scipy.linalg import matrix_balance, solve_continuous_lyapunov
 from scipy.optimize import minimize_scalar
 
 from suspctl.controllers.closed_loop import ClosedLoop
+
+if TYPE_CHECKING:
+    import control
 
 
 RESPONSE_CHUNK = 1024
@@ -75,6 +77,8 @@ def balanced(system: control.StateSpace) -> control.StateSpace:
     """The same system with A balanced by a diagonal similarity (scipy's matrix_balance,
     LAPACK gebal): the norm is unchanged and SLICOT's iteration is spared the state scales
     of a loop with gains of 1e10 (the printed design of Sect. 7.2)."""
+    import control  # on first use: python-control (and scipy.signal) take 0.7 s to import
+
     _, (scale, _) = matrix_balance(system.A, permute=False, separate=True)
     return control.ss(system.A * (1 / scale)[:, None] * scale[None, :],
                       system.B / scale[:, None], system.C * scale[None, :], system.D)
@@ -86,6 +90,8 @@ def fastest_pole_hz(A: np.ndarray) -> float:
 
 
 def _ss(cl: ClosedLoop, output: str) -> control.StateSpace:
+    import control
+
     return control.ss(cl.A, cl.Bw, cl.C[output], cl.F[output])
 
 
@@ -96,6 +102,8 @@ def hinf_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.Sta
     (SLICOT AB13DD), reported as ``second``."""
     f_top = max(f_range[1], 1e3, 10 * fastest_pole_hz(system.A))
     sweep, f_sweep = refined_peak(sigma, np.geomspace(min(f_range[0], 1e-3), f_top, 4 * n))
+    import control
+
     peak, w_peak = control.linfnorm(balanced(system))
     return {"sweep": sweep, "sweep_f_hz": f_sweep, second: float(peak),
             f"{second}_f_hz": float(w_peak) / (2 * np.pi), "rel_diff": _rel(sweep, float(peak))}
@@ -140,7 +148,7 @@ def h2_norm(cl: ClosedLoop, output: str) -> dict:
     w_top = max(1e7, 1e4 * 2 * np.pi * fastest_pole_hz(cl.A))
     w = np.geomspace(1e-4, w_top, 50000 + int(2000 * max(np.log10(w_top / 1e7), 0)))
     G = response(cl, output, w / (2 * np.pi))
-    integral = float(np.sqrt(trapezoid(np.sum(np.abs(G) ** 2, axis=(1, 2)), w) / np.pi))
+    integral = float(np.sqrt(np.trapezoid(np.sum(np.abs(G) ** 2, axis=(1, 2)), w) / np.pi))
     return {"gramian": gram, "frequency_integral": integral, "rel_diff": _rel(gram, integral)}
 
 

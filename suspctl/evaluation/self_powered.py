@@ -47,7 +47,6 @@ from __future__ import annotations
 from enum import Enum
 
 import numpy as np
-from scipy.integrate import trapezoid
 from scipy.linalg import solve_continuous_lyapunov
 
 from suspctl.errors import SuspctlError
@@ -122,7 +121,7 @@ def run_energy(motor, actuator_state: np.ndarray, commanded: np.ndarray,
     return {
         "capacitor_work": float(np.sum(motor.capacitor_work(ec[:, -1]))),
         "resistive_heat": float(np.sum(heat[:, -1])),
-        "mechanical_work": float(np.sum(trapezoid(force * velocity, dx=dt, axis=-1))),
+        "mechanical_work": float(np.sum(np.trapezoid(force * velocity, dx=dt, axis=-1))),
         "initial_voltage": float(motor.initial_voltage),
         "final_voltage": ec[:, -1].tolist(),
         "mode_time": mode_times(c.mode[:, :-1], dt),
@@ -193,7 +192,7 @@ def criterion(cl: ClosedLoop, resistance: float, force_constant: float, *, level
     w = np.geomspace(*band, n)
     g_f, g_v = _responses(cl, force, w)
     e_s = power_transfer(resistance, force_constant, g_f / force_constant, g_v)
-    return float(level * trapezoid(e_s, w) / np.pi)
+    return float(level * np.trapezoid(e_s, w) / np.pi)
 
 
 def white_noise_powers(cl: ClosedLoop, force: str = "force") -> tuple[float, float]:
@@ -263,8 +262,8 @@ def sign_map(plant: LinearPlant, controller: LinearController, resistances, forc
         k = controller
         cl = close_loop(plant, LinearController(k.Ac, k.Bc, a * k.Cc, a * k.Dc, k.Cy))
         g_f, g_v = _responses(cl, force, w)
-        p_ff[j] = level * trapezoid(np.sum(np.abs(g_f) ** 2, axis=-1), w) / np.pi
-        p_fv[j] = level * trapezoid(np.sum(np.real(g_v * np.conj(g_f)), axis=-1), w) / np.pi
+        p_ff[j] = level * np.trapezoid(np.sum(np.abs(g_f) ** 2, axis=-1), w) / np.pi
+        p_fv[j] = level * np.trapezoid(np.sum(np.real(g_v * np.conj(g_f)), axis=-1), w) / np.pi
     ratio = R[:, None] / ki[None, :] ** 2
     power = ratio[None, :, :] * p_ff[:, None, None] + p_fv[:, None, None]
     threshold = np.full(alpha.size, np.inf)

@@ -4,7 +4,6 @@ of u·x1 that the book calls the power P of the actuator in Sect. 3.1.2 (its rat
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import trapezoid
 
 from suspctl.evaluation.metrics.base import RunMetric
 from suspctl.vehicles.signals import Kind
@@ -23,8 +22,8 @@ class Power(RunMetric):
         ∫max(P, 0) dt; force_stroke_mean = (1/T)∫u·x1 dt over the run."""
         p = x * signals[signal.velocity]
         duration = dt * (p.size - 1)
-        net = float(trapezoid(p, dx=dt))
+        net = float(np.trapezoid(p, dx=dt))
         return {"power_mean": net / duration, "power_peak": float(np.max(np.abs(p))),
-                "energy_net": net, "energy_drive": float(trapezoid(np.maximum(p, 0), dx=dt)),
-                "force_stroke_mean": float(trapezoid(x * signals[signal.stroke],
+                "energy_net": net, "energy_drive": float(np.trapezoid(np.maximum(p, 0), dx=dt)),
+                "force_stroke_mean": float(np.trapezoid(x * signals[signal.stroke],
                                                      dx=dt)) / duration}
