@@ -21,6 +21,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.scale import LogScale, register_scale  # noqa: E402
+from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
 import numpy as np  # noqa: E402
 
 from suspctl.evaluation.iso2631 import wk_response  # noqa: E402
@@ -29,6 +31,38 @@ from suspctl.vehicles.signals import Kind, Signal, as_ratios  # noqa: E402
 
 if TYPE_CHECKING:
     from suspctl.reporting.metric_plots import ResolvedPlot
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+class _PlainLogFormatter(LogFormatterSciNotation):
+    """The labels of matplotlib's log axes ("10⁻²", "2×10⁻¹") in plain text with
+    superscript digits, not mathtext: each distinct mathtext label costs a parse of about
+    20 ms, and a report draws hundreds of them."""
+
+    def __call__(self, x, pos=None):
+        if not super().__call__(x, pos):  # the ticks the formatter leaves unlabelled
+            return ""
+        fx = np.log(abs(x)) / np.log(self._base)
+        exponent = int(np.floor(fx + 1e-10))
+        coeff = round(self._base ** (fx - exponent), 10)
+        if abs(fx) < plt.rcParams["axes.formatter.min_exponent"]:
+            return f"{x:g}"
+        power = f"{self._base:g}{str(exponent).translate(_SUPERSCRIPT)}"
+        return power if coeff == 1 else f"{coeff:g}×{power}"
+
+
+class _PlainLogScale(LogScale):
+    """matplotlib's "log" scale with :class:`_PlainLogFormatter` labels."""
+
+    def set_default_locators_and_formatters(self, axis):
+        super().set_default_locators_and_formatters(axis)
+        axis.set_major_formatter(_PlainLogFormatter(self.base))
+        axis.set_minor_formatter(_PlainLogFormatter(self.base,
+                                                    labelOnlyBase=self.subs is not None))
+
+
+register_scale(_PlainLogScale)
 
 _STYLE = {"figure.dpi": 110, "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
           "lines.linewidth": 1.2, "legend.fontsize": 8, "svg.hashsalt": "suspctl"}
