@@ -55,6 +55,11 @@ class _PlainLogFormatter(LogFormatterSciNotation):
 class _PlainLogScale(LogScale):
     """matplotlib's "log" scale with :class:`_PlainLogFormatter` labels."""
 
+    def __init__(self, *_, base=10, subs=None, nonpositive="clip"):
+        # No parameter named "axis": matplotlib ≥ 3.11 then passes none (it deprecates
+        # scales that take one), while older versions pass it positionally.
+        super().__init__(None, base=base, subs=subs, nonpositive=nonpositive)
+
     def set_default_locators_and_formatters(self, axis):
         super().set_default_locators_and_formatters(axis)
         axis.set_major_formatter(_PlainLogFormatter(self.base))
