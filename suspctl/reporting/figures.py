@@ -23,6 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 from matplotlib.scale import LogScale, register_scale  # noqa: E402
 from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
+from matplotlib.transforms import ScaledTranslation  # noqa: E402
 import numpy as np  # noqa: E402
 
 from suspctl.evaluation.iso2631 import wk_response  # noqa: E402
@@ -216,8 +217,23 @@ def _title(fig, columns: list, split: bool, title: str) -> None:
 
 
 def _align(fig, columns: list, split: bool) -> None:
+    """Each column's y labels one distance left of its axes, beyond the widest tick labels
+    of the column: what ``fig.align_ylabels`` does, but measured once here instead of at
+    every layout pass and draw, where it lays out the ticks of every sibling axes."""
+    renderer = fig.canvas.get_renderer()
     for axes in (columns if split else columns[:1]):
-        fig.align_ylabels(axes)
+        widest = max(_tick_label_width(ax, renderer) for ax in axes)
+        for ax in axes:
+            inches = (widest + ax.yaxis.labelpad * fig.dpi / 72) / fig.dpi
+            ax.yaxis.set_label_coords(0, 0.5, transform=ax.transAxes + ScaledTranslation(
+                -inches, 0, fig.dpi_scale_trans))
+
+
+def _tick_label_width(ax, renderer) -> float:
+    """How far (pixels) the y tick labels reach left of the axes."""
+    left = [t.get_window_extent(renderer).x0 for t in ax.yaxis.get_ticklabels()
+            if t.get_visible() and t.get_text()]
+    return max(ax.get_window_extent(renderer).x0 - min(left), 0.0) if left else 0.0
 
 
 def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
