@@ -1,6 +1,8 @@
 """Every command of the command line on every shipped experiment, shortened as
 tests/shortened.py says (inputs of a fraction of a second, given gains for the LMI
-designs, two points a sweep parameter, four Monte Carlo samples)."""
+designs, two points a sweep parameter, four Monte Carlo samples). The experiments share
+one cache: what two of them design alike (the Lemma 7.7 designs of the two Sect. 7.2
+experiments) is synthesised once, as the content-hash keys of the cache intend."""
 
 from __future__ import annotations
 
@@ -26,8 +28,14 @@ def _ok(*args):
     return result
 
 
+@pytest.fixture(scope="module")
+def shared_cache(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("shared_cache")
+
+
 @pytest.mark.parametrize("path", EXPERIMENTS, ids=lambda p: p.stem)
-def test_every_command_on_every_experiment(path):
+def test_every_command_on_every_experiment(path, shared_cache, monkeypatch):
+    monkeypatch.setenv("SUSPCTL_CACHE", str(shared_cache))
     data = shortened(path)
     short = Path(f"{data['name']}.yaml")
     short.write_text(yaml.safe_dump(data, sort_keys=False, allow_unicode=True))
