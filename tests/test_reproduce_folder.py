@@ -17,6 +17,9 @@ from suspctl.cli import app
 
 FOLDER = ("ch1_passive", "ch2_1_entire_hinf", "ch6_2_sampling_sweep")
 """A plain experiment, one with an LMI design (shortened to a given gain) and a sweep."""
+ROADS = ("bump", "iso_c")
+"""The inputs each experiment keeps (those it has): one transient, one random road; each
+more input adds its figures to every report and nothing to what the executors do."""
 DATE = re.compile(r'"date": "[^"]*"')
 
 
@@ -24,6 +27,7 @@ def _folder(path: Path, names=FOLDER) -> Path:
     path.mkdir()
     for name in names:
         data = shortened(REPO / "experiments" / f"{name}.yaml")
+        data["inputs"] = {k: v for k, v in data["inputs"].items() if k in ROADS}
         (path / f"{name}.yaml").write_text(yaml.safe_dump(data, sort_keys=False,
                                                           allow_unicode=True))
     return path
