@@ -1,10 +1,13 @@
-"""A fixture for tests about the pipeline's mechanics (faults, bad input), not its
-figures: every figure is a one-pixel PNG, which makes each run several times quicker."""
+"""Fixtures for tests about the pipeline's mechanics (faults, bad input, caching), not its
+figures: every figure is a one-pixel PNG, which makes each run several times quicker.
+``quick_figures`` for every test of the module that imports it, ``one_pixel_figures``
+for the tests that ask for it."""
 
 from __future__ import annotations
 
 import struct
 import zlib
+from contextlib import contextmanager
 
 import pytest
 
@@ -18,8 +21,8 @@ def one_pixel_png() -> bytes:
             + chunk(b"IDAT", zlib.compress(b"\x00\x00")) + chunk(b"IEND", b""))
 
 
-@pytest.fixture(scope="module", autouse=True)
-def quick_figures():
+@contextmanager
+def _one_pixel():
     from suspctl.reporting import figures
 
     png = one_pixel_png()
@@ -27,4 +30,16 @@ def quick_figures():
         for name in ("time_responses", "states", "frequency_responses", "psds",
                      "weighted_psds", "differences", "metric_plot"):
             patch.setattr(figures, name, lambda *args, **kwargs: png)
+        yield
+
+
+@pytest.fixture(scope="module", autouse=True)
+def quick_figures():
+    with _one_pixel():
+        yield
+
+
+@pytest.fixture
+def one_pixel_figures():
+    with _one_pixel():
         yield

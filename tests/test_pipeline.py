@@ -1,4 +1,5 @@
-"""End to end: stages, caching granularity, outputs, failure leaves state untouched."""
+"""End to end: stages, caching granularity, outputs, failure leaves state untouched. The
+tests that read no figure draw each as one pixel (quick_figures.py)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from typer.testing import CliRunner
 
 import suspctl
 from suspctl.cli import app
+from quick_figures import one_pixel_figures  # noqa: F401 (fixture)
 from suspctl.errors import EXIT_BAD_INPUT, EXIT_COMPUTATION_FAILED, ExperimentError
 
 runner = CliRunner()
@@ -45,6 +47,7 @@ def test_run_writes_the_four_outputs_and_second_run_computes_nothing(small_file)
     assert _stages(second.stderr) == {"report small": "cached"}  # upstream not even read
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 @pytest.mark.parametrize("override, recomputed", [
     ("inputs.bump.amplitude=0.05", {"simulate passive × bump", "simulate active × bump",
                                     "evaluate small", "report small"}),
@@ -63,6 +66,7 @@ def test_set_recomputes_exactly_the_dependent_stages(small_file, override, recom
     assert {k for k, v in stages.items() if v == "computed"} == recomputed
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_a_set_variant_is_written_beside_the_book_report_and_records_its_overrides(small_file):
     assert _run("run", str(small_file)).exit_code == 0
     book = Path("reports/small/metrics.json").read_bytes()
@@ -79,6 +83,7 @@ def test_a_set_variant_is_written_beside_the_book_report_and_records_its_overrid
     assert "overrides" not in json.loads(book)
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_vehicle_parameter_recomputes_everything(small_file):
     _run("run", str(small_file))
     stages = _stages(_run("run", str(small_file), "--set", "vehicle.params.ms=400").stderr)
@@ -130,6 +135,7 @@ def _pdf_text(data: bytes) -> bytes:
     return out
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_metrics_json_contract(small_file):
     _run("run", str(small_file))
     m = json.loads(Path("reports/small/metrics.json").read_text())
@@ -181,6 +187,7 @@ def test_derived_ratio_of_two_metrics(write_experiment, small_data):
     assert e.value.key == "evaluation.derived.0.denominator"
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_claims_are_checked_and_reported(write_experiment, small_data):
     small_data["claims"] = [
         {"statement": "the active suspension lowers the body acceleration on the road",
@@ -228,6 +235,7 @@ def _snapshot(root: Path) -> dict[str, bytes]:
     return {str(p): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_failing_run_leaves_cache_and_report_untouched(write_experiment, small_data, tmp_path):
     path = write_experiment(small_data)
     assert _run("run", str(path)).exit_code == 0
@@ -250,6 +258,7 @@ def test_diverging_simulation_is_one_clear_error(write_experiment, small_data, t
     assert not (tmp_path / "cache").exists()
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_python_api_runs_the_stages(small_file):
     designs = suspctl.synthesize(small_file)
     assert designs["passive"].status == "not_applicable"
@@ -259,6 +268,7 @@ def test_python_api_runs_the_stages(small_file):
     assert (folder / "metrics.json").exists()
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_diff_flags_a_changed_metric(small_file):
     _run("run", str(small_file))
     a = Path("reports/small/metrics.json")
@@ -276,6 +286,7 @@ def test_diff_flags_a_changed_metric(small_file):
     assert _run("diff", str(a), str(b), "--rtol", "0.02").exit_code == 0
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_list_cache_and_reproduce_all(small_file, write_experiment, small_data, tmp_path):
     folder = Path("exps")
     folder.mkdir()
@@ -293,6 +304,7 @@ def test_list_cache_and_reproduce_all(small_file, write_experiment, small_data, 
     assert "removed 8 entries" in _run("cache", "clean").stdout
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_text_from_experiment_files_is_escaped(write_experiment, small_data):
     small_data["title"] = "<script>alert(1)</script>"
     small_data["controllers"]["active"]["label"] = "K & <b>"
