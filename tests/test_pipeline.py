@@ -315,9 +315,14 @@ def test_text_from_experiment_files_is_escaped(write_experiment, small_data):
 
 
 def test_ch1_passive_runs_end_to_end():
-    from conftest import REPO
+    import yaml
 
-    path = REPO / "experiments" / "ch1_passive.yaml"
+    from conftest import REPO
+    from shortened import shortened
+
+    path = Path("ch1_passive.yaml")  # its inputs cut to a fraction of a second
+    path.write_text(yaml.safe_dump(shortened(REPO / "experiments" / "ch1_passive.yaml"),
+                                   sort_keys=False, allow_unicode=True))
     folder = suspctl.run(path, out="ch1")
     m = json.loads((folder / "metrics.json").read_text())
     bump = m["runs"]["passive"]["bump"]
