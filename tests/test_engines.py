@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import suspctl
+from quick_figures import one_pixel_figures  # noqa: F401 (fixture)
 from suspctl.errors import ExperimentError
 from suspctl.reporting.diff import diff
 
@@ -65,6 +66,7 @@ def test_wheel_scale_needs_one_entry_per_wheel(write_experiment):
     assert e.value.key == "inputs.bump.wheel_scale"
 
 
+@pytest.mark.usefixtures("one_pixel_figures")  # the figure's name is what is checked
 def test_variants_run_every_controller_on_each_vehicle(write_experiment, small_data):
     small_data["variants"] = {"heavy": {"ms": 384.0}, "light": {"ms": 256.0}}
     path = write_experiment(small_data)
