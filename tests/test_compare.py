@@ -1,10 +1,12 @@
 """suspctl compare: the inputs that differ between two experiments (or two reports), then
-every metric that differs with its relative difference; mismatched kinds refused."""
+every metric that differs with its relative difference; mismatched kinds refused. No
+test reads a figure: each is drawn as one pixel (quick_figures.py)."""
 
 from __future__ import annotations
 
 from typer.testing import CliRunner
 
+from quick_figures import quick_figures  # noqa: F401 (fixture)
 from suspctl.cli import app
 from suspctl.errors import EXIT_BAD_INPUT
 from suspctl.pipeline import api

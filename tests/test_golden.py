@@ -1,4 +1,5 @@
-"""CI's report-diff: golden metrics, per-quantity tolerances, the cross-experiment index."""
+"""CI's report-diff: golden metrics, per-quantity tolerances, the cross-experiment index
+(metrics and pages: the figures are drawn as one pixel, quick_figures.py)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from pathlib import Path
 from typer.testing import CliRunner
 
 from conftest import REPO
+from quick_figures import quick_figures  # noqa: F401 (fixture)
 from suspctl.cli import app
 
 runner = CliRunner()
