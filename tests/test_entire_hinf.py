@@ -7,6 +7,7 @@ import pytest
 
 import suspctl
 from conftest import design, law_of
+from quick_figures import one_pixel_figures  # noqa: F401 (fixture)
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.errors import ExperimentError, SynthesisFailed
 from suspctl.evaluation.frequency import hinf_norm
@@ -76,6 +77,7 @@ def test_raw_coordinates_need_a_larger_centring_backoff_and_agree(plant):
     assert raw.gamma == pytest.approx(scaled.gamma, rel=1e-4)
 
 
+@pytest.mark.usefixtures("one_pixel_figures")  # the page is what is read
 def test_pipeline_stops_on_an_infeasible_design_unless_allowed(write_experiment, small_data):
     small_data["controllers"]["active"] = {"type": "entire_hinf", "rho": 0.9,
                                            "fixed_gain": [1e5, 0, 0, 0]}

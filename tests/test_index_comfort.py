@@ -1,6 +1,7 @@
 """The index's comparison of suspensions gives, beside each run's a_w, the comfort class
 of ISO 2631-1 Annex C from that same a_w — on a stationary random road only, as each
-experiment's own report does, and only when the experiment file says which inputs are."""
+experiment's own report does, and only when the experiment file says which inputs are.
+The figures are drawn as one pixel (quick_figures.py): no test here reads them."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from pathlib import Path
 
 from suspctl.config.loader import load_experiment
 from suspctl.evaluation.iso2631_comfort import comfort_class
+from quick_figures import quick_figures  # noqa: F401 (fixture)
 from suspctl.pipeline import api
 from suspctl.reporting.document import Table
 from suspctl.reporting.index import index_document

@@ -1,11 +1,12 @@
 """An experiment's report says things for people: no empty appendix heading when no design
 has certificate detail, design statuses in words, no heading repeated as its table's
-caption."""
+caption. The figures are drawn as one pixel (quick_figures.py): no test here reads them."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+from quick_figures import quick_figures  # noqa: F401 (fixture)
 from suspctl.pipeline import api
 
 
