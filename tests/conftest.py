@@ -1,8 +1,14 @@
-"""Shared fixtures: a small, fast experiment file and an isolated cache per test."""
+"""Shared fixtures: a small, fast experiment file and an isolated cache per test. The
+linear algebra runs on one thread (unless the environment says otherwise): the tests'
+matrices are small, and a BLAS thread pool only spins on a shared machine."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
+
+for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_threads, "1")  # before numpy is imported; workers inherit it
 
 import pytest
 import yaml
