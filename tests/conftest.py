@@ -19,6 +19,13 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 
+@pytest.fixture(scope="session")
+def shared_cache(tmp_path_factory) -> Path:
+    """One artifact cache for the tests that design shipped experiments' controllers: the
+    cache keys are content hashes, so what two tests design alike is synthesised once."""
+    return tmp_path_factory.mktemp("shared_cache")
+
+
 @pytest.fixture
 def small_data() -> dict:
     import copy

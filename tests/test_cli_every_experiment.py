@@ -28,11 +28,6 @@ def _ok(*args):
     return result
 
 
-@pytest.fixture(scope="module")
-def shared_cache(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp("shared_cache")
-
-
 @pytest.mark.parametrize("path", EXPERIMENTS, ids=lambda p: p.stem)
 def test_every_command_on_every_experiment(path, shared_cache, monkeypatch):
     monkeypatch.setenv("SUSPCTL_CACHE", str(shared_cache))

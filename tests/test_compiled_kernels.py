@@ -101,12 +101,6 @@ def test_compiled_and_python_runs_agree(experiment, controller, actuator, tmp_pa
         assert np.ptp(compiled.xi) > 0  # the law's state moved
 
 
-@pytest.fixture(scope="module")
-def shared_cache(tmp_path_factory):
-    """One artifact cache for the designs of the Ch. 7 experiments below."""
-    return tmp_path_factory.mktemp("cache")
-
-
 EARLY_BUMP = ("inputs.bump.start=0.02", "inputs.bump.end=0.27")
 """The raised-cosine bump of Ch. 7 moved into the shortened run."""
 
