@@ -17,6 +17,7 @@ from suspctl.controllers.law import build
 from suspctl.controllers.nonlinear.valve import valve_opening
 from suspctl.evaluation.pooled import pooled
 from suspctl.limits import Limits
+from suspctl.pipeline.api import session
 from suspctl.roads.white_samples import WhiteSamplesSpec
 from suspctl.stages.synthesize import synthesize
 from suspctl.synthesis.lmi.virtual_force import VirtualForceHinfSpec, magnitudes
@@ -82,17 +83,21 @@ def hand_built(seed: int):
     return x, F, w, H, R @ R.T + N * np.eye(N)
 
 
-DESIGNS = {}
+@pytest.fixture(scope="module")
+def law_with(shared_cache):
+    """law_with(kind, H, P=None, **parameters): the run-time law of ch7_2_bump's ``kind``
+    controller (designed once a session, in the shared cache) with the gain H, P and other
+    law parameters replaced."""
+    tasks, runner = session(BUMP, shared_cache)
 
+    def law_of(kind: str, H: np.ndarray, P: np.ndarray | None = None, **parameters):
+        law = runner.get(tasks.design(kind)).law
+        runner.commit()
+        changed = {**law.parameters, **parameters, "H": H,
+                   **({"P": P} if P is not None else {})}
+        return build(type(law)(law.kind, changed), CAR)
 
-def law_with(kind: str, H: np.ndarray, P: np.ndarray | None = None, **parameters):
-    """The run-time law of ch7_2_bump's ``kind`` controller (designed once) with the gain
-    H, P and other law parameters replaced."""
-    if kind not in DESIGNS:
-        DESIGNS[kind] = synthesize(VEHICLE, LIMITS, spec(kind))
-    law = DESIGNS[kind].law
-    changed = {**law.parameters, **parameters, "H": H, **({"P": P} if P is not None else {})}
-    return build(type(law)(law.kind, changed), CAR)
+    return law_of
 
 
 # -- Step 1 ----------------------------------------------------------------------------------
@@ -142,7 +147,7 @@ def test_the_printed_lmis_give_huge_gains_that_amplify_the_road(printed, regular
 # -- Step 2: the ARC force loop at hand-built states ------------------------------------------
 
 @pytest.mark.parametrize("estimate", [ALPHA, 0.67e12, 2.68e12])
-def test_the_arc_error_dynamics_are_the_designed_ones(estimate):
+def test_the_arc_error_dynamics_are_the_designed_ones(estimate, law_with):
     """With (7.40) applied to (7.27) of true θ1 = α:
     ė1 = (θ1/θ̂1)(H(A_p x + B_p F) − 2B_pᵀPx − ε1e1) − θ1 h e1/(4θ1m) − H ẋ; for θ̂1 = θ1
     the road's H B_w w is all that is left besides −2B_pᵀPx − ε1 e1 − θ1 h e1/(4θ1m)."""
@@ -163,7 +168,7 @@ def test_the_arc_error_dynamics_are_the_designed_ones(estimate):
         np.testing.assert_allclose(de1, designed, rtol=1e-9, atol=1e-6 * scale)
 
 
-def test_the_robust_term_opposes_the_error_and_the_adaptation_is_the_printed_tau():
+def test_the_robust_term_opposes_the_error_and_the_adaptation_is_the_printed_tau(law_with):
     """Condition 2 of (7.38), e1ᵀθ̂1ηs ≤ 0, and ρ̇ = r·e1ᵀ(−Ctp F − A²C2(A_p x + B_p F) + η)
     inside the set (7.37)."""
     for seed in range(4):
@@ -179,7 +184,7 @@ def test_the_robust_term_opposes_the_error_and_the_adaptation_is_the_printed_tau
         np.testing.assert_allclose(rate, [10.0 * tau], rtol=1e-12)
 
 
-def test_projection_keeps_theta_within_its_set():
+def test_projection_keeps_theta_within_its_set(law_with):
     """A gradient pushing out of [θ1m, θ1M] is stopped at the bound, one pushing in is
     not; the estimate the law uses is the clipped integrator."""
     x, F, _, H, P = hand_built(5)
@@ -196,7 +201,7 @@ def test_projection_keeps_theta_within_its_set():
     assert law.projection.rate(beyond, np.array([0.0]))[0] < 0  # returns into the set
 
 
-def test_the_valve_inverts_the_orifice_with_and_against_the_load():
+def test_the_valve_inverts_the_orifice_with_and_against_the_load(law_with):
     """Whatever the signs of η_i and F_i, the actuator's flow A μ x_v g returns θ1·η_i."""
     x, _, _, H, P = hand_built(4)
     F = np.array([2.0e4, -2.0e4, 1.0e4, -1.0e4])  # load pressures up to 3.3 of Ps = 5 MPa
@@ -225,7 +230,7 @@ def test_the_valve_floors_a_vanishing_pressure_drop():
 # -- the backstepping baseline ---------------------------------------------------------------
 
 @pytest.mark.parametrize("n_weight", [None, 2.0e5])
-def test_backstepping_error_dynamics_and_m(n_weight):
+def test_backstepping_error_dynamics_and_m(n_weight, law_with):
     """ė1 = −(MᵀM + Π)e1 − H B_w w with (αA²C2 + H)B_w = 2MᵀN; N → ∞ gives M = 0."""
     x, F, w, H, _ = hand_built(3)
     Pi = np.diag([80.0, 90.0, 100.0, 110.0])
@@ -289,7 +294,7 @@ def test_pooled_summaries_are_over_the_runs():
 
 # -- through the pipeline --------------------------------------------------------------------
 
-def test_a_shortened_bump_runs_with_bounded_strokes_and_theta(write_experiment):
+def test_a_shortened_bump_runs_with_bounded_strokes_and_theta(write_experiment, shared_cache):
     """ch7_2_bump for 1.4 s (the bump and its first rebound), ARC and passive: the ARC
     strokes stay within y_max, the estimate within its set, the law's signals and the
     Fig. 7.8 responses reach metrics.json."""
@@ -301,7 +306,7 @@ def test_a_shortened_bump_runs_with_bounded_strokes_and_theta(write_experiment):
     data["report"]["figure_controllers"] = ["passive", "arc"]
     data["simulation"].pop("step_check")
     path = write_experiment(data)
-    evaluation = suspctl.evaluate(path)
+    evaluation = suspctl.evaluate(path, cache_dir=shared_cache)  # the designs: once a session
     m = evaluation.metrics()
     arc = m["runs"]["arc"]["bump"]
     assert arc["engine"] == "rk4"
