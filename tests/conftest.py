@@ -55,6 +55,17 @@ def design(spec, vehicle, limits, **kw):
     return spec.design(PlantFamily(vehicle, limits), limits, **kw)
 
 
+def cached_design(experiment, controller: str, cache_dir):
+    """The design of ``controller`` alone (not every controller of ``experiment``, a file
+    or a loaded Experiment), through the artifact cache at ``cache_dir``."""
+    from suspctl.pipeline.api import session
+
+    tasks, runner = session(experiment, cache_dir)
+    design = runner.get(tasks.design(controller))
+    runner.commit()
+    return design
+
+
 def published(experiment: str, quantity: str) -> tuple[float, float]:
     """The book's number for ``quantity`` and its tolerance, from the ``published:`` block
     of ``experiments/<experiment>.yaml`` (the one place the book's numbers live)."""

@@ -10,14 +10,13 @@ import yaml
 from pydantic import ValidationError
 
 import suspctl
-from conftest import REPO
+from conftest import REPO, cached_design
 from suspctl.actuators.force_rate_disturbance import ForceRateDisturbance
 from suspctl.actuators.hydraulic import ElectroHydraulic
 from suspctl.controllers.law import build
 from suspctl.controllers.nonlinear.valve import valve_opening
 from suspctl.evaluation.pooled import pooled
 from suspctl.limits import Limits
-from suspctl.pipeline.api import session
 from suspctl.roads.white_samples import WhiteSamplesSpec
 from suspctl.stages.synthesize import synthesize
 from suspctl.synthesis.lmi.virtual_force import VirtualForceHinfSpec, magnitudes
@@ -88,11 +87,8 @@ def law_with(shared_cache):
     """law_with(kind, H, P=None, **parameters): the run-time law of ch7_2_bump's ``kind``
     controller (designed once a session, in the shared cache) with the gain H, P and other
     law parameters replaced."""
-    tasks, runner = session(BUMP, shared_cache)
-
     def law_of(kind: str, H: np.ndarray, P: np.ndarray | None = None, **parameters):
-        law = runner.get(tasks.design(kind)).law
-        runner.commit()
+        law = cached_design(BUMP, kind, shared_cache).law
         changed = {**law.parameters, **parameters, "H": H,
                    **({"P": P} if P is not None else {})}
         return build(type(law)(law.kind, changed), CAR)

@@ -10,7 +10,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from conftest import REPO
+from conftest import REPO, cached_design
 from suspctl.actuators.chain import Chain
 from suspctl.actuators.delayed import Delayed
 from suspctl.actuators.faulty import Faulty
@@ -20,7 +20,6 @@ from suspctl.actuators.saturated import Saturated
 from suspctl.config.loader import load_experiment
 from suspctl.controllers.law import build
 from suspctl.controllers.linear import LinearController
-from suspctl.pipeline.api import session
 from suspctl.roads.wheels import road_profile
 from suspctl.simulation.closed_loop_run import initial_state
 from suspctl.simulation.nonlinear import simulate
@@ -54,9 +53,7 @@ def _loop(experiment: str, controller: str, tmp_path, duration: float = 0.6,
                           [f"inputs.{name}.duration={duration}" for name in
                            load_experiment(REPO / "experiments" / experiment).inputs]
                           + list(overrides))
-    tasks, runner = session(exp, tmp_path)  # that controller's design alone
-    design = runner.get(tasks.design(controller))
-    runner.commit()
+    design = cached_design(exp, controller, tmp_path)
     car = exp.vehicle.build()
     if not hasattr(car, "rhs"):  # a linear vehicle, as the engine runs it
         car = LinearVehicle.of(car, exp.limits)
