@@ -1,8 +1,14 @@
-"""Shared fixtures: a small, fast experiment file and an isolated cache per test."""
+"""Shared fixtures: a small, fast experiment file and an isolated cache per test. The
+linear algebra runs on one thread (unless the environment says otherwise): the tests'
+matrices are small, and a BLAS thread pool only spins on a shared machine."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
+
+for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_threads, "1")  # before numpy is imported; workers inherit it
 
 import pytest
 import yaml
@@ -11,6 +17,13 @@ from small import SMALL  # noqa: F401 (the tests import it from here)
 
 REPO = Path(__file__).resolve().parents[1]
 
+
+
+@pytest.fixture(scope="session")
+def shared_cache(tmp_path_factory) -> Path:
+    """One artifact cache for the tests that design shipped experiments' controllers: the
+    cache keys are content hashes, so what two tests design alike is synthesised once."""
+    return tmp_path_factory.mktemp("shared_cache")
 
 
 @pytest.fixture
@@ -40,6 +53,17 @@ def design(spec, vehicle, limits, **kw):
     from suspctl.vehicles.plant_family import PlantFamily
 
     return spec.design(PlantFamily(vehicle, limits), limits, **kw)
+
+
+def cached_design(experiment, controller: str, cache_dir):
+    """The design of ``controller`` alone (not every controller of ``experiment``, a file
+    or a loaded Experiment), through the artifact cache at ``cache_dir``."""
+    from suspctl.pipeline.api import session
+
+    tasks, runner = session(experiment, cache_dir)
+    design = runner.get(tasks.design(controller))
+    runner.commit()
+    return design
 
 
 def published(experiment: str, quantity: str) -> tuple[float, float]:

@@ -10,7 +10,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from conftest import REPO
+from conftest import REPO, cached_design
 from suspctl.actuators.chain import Chain
 from suspctl.actuators.delayed import Delayed
 from suspctl.actuators.faulty import Faulty
@@ -20,7 +20,6 @@ from suspctl.actuators.saturated import Saturated
 from suspctl.config.loader import load_experiment
 from suspctl.controllers.law import build
 from suspctl.controllers.linear import LinearController
-from suspctl.pipeline.api import synthesize
 from suspctl.roads.wheels import road_profile
 from suspctl.simulation.closed_loop_run import initial_state
 from suspctl.simulation.nonlinear import simulate
@@ -54,7 +53,7 @@ def _loop(experiment: str, controller: str, tmp_path, duration: float = 0.6,
                           [f"inputs.{name}.duration={duration}" for name in
                            load_experiment(REPO / "experiments" / experiment).inputs]
                           + list(overrides))
-    design = synthesize(exp, cache_dir=tmp_path)[controller]
+    design = cached_design(exp, controller, tmp_path)
     car = exp.vehicle.build()
     if not hasattr(car, "rhs"):  # a linear vehicle, as the engine runs it
         car = LinearVehicle.of(car, exp.limits)
@@ -97,12 +96,6 @@ def test_compiled_and_python_runs_agree(experiment, controller, actuator, tmp_pa
     assert np.ptp(compiled.x[0]) > 1e-3  # the body moved
     if controller != "passive":
         assert np.ptp(compiled.xi) > 0  # the law's state moved
-
-
-@pytest.fixture(scope="module")
-def shared_cache(tmp_path_factory):
-    """One artifact cache for the designs of the Ch. 7 experiments below."""
-    return tmp_path_factory.mktemp("cache")
 
 
 EARLY_BUMP = ("inputs.bump.start=0.02", "inputs.bump.end=0.27")
