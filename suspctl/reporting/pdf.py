@@ -2,7 +2,10 @@
 random IDs in the file), so the same document gives the same bytes. Table columns are as
 wide as their content needs (words are not broken where the page has room for them, and
 a long identifier breaks after its separators, never inside a name part);
-headings and captions stay on the page of what follows them; links are live."""
+headings and captions stay on the page of what follows them; links are live. Images are
+written as binary zlib streams, not as ASCII85 text (reportlab's encoder is pure Python
+unless its optional rl_accel extension is installed: a second of a six-second report, and
+a fifth more bytes)."""
 
 from __future__ import annotations
 
@@ -11,6 +14,7 @@ import re
 from pathlib import Path
 from xml.sax.saxutils import escape, quoteattr
 
+from reportlab import rl_config
 from reportlab.lib import colors
 from reportlab.lib.pagesizes import A4
 from reportlab.lib.styles import getSampleStyleSheet
@@ -283,7 +287,12 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
     if held:
         story.extend(held)
     buf = io.BytesIO()
-    SimpleDocTemplate(buf, pagesize=A4, title=doc.title, author="suspctl", creator="suspctl",
-                      invariant=1, leftMargin=_MARGIN, rightMargin=_MARGIN,
-                      topMargin=_MARGIN, bottomMargin=_MARGIN).build(story)
+    ascii85, rl_config.useA85 = rl_config.useA85, 0
+    try:
+        SimpleDocTemplate(buf, pagesize=A4, title=doc.title, author="suspctl",
+                          creator="suspctl", invariant=1, leftMargin=_MARGIN,
+                          rightMargin=_MARGIN, topMargin=_MARGIN,
+                          bottomMargin=_MARGIN).build(story)
+    finally:
+        rl_config.useA85 = ascii85
     return buf.getvalue()
