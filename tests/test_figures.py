@@ -156,7 +156,9 @@ def test_coinciding_responses_get_a_figure_of_their_differences(drawn):
     (fig,) = drawn
     _check(fig)
     body = fig.axes[0]
-    np.testing.assert_allclose(body.get_lines()[0].get_ydata(), 0.001 * np.sin(40 * T))
+    line = body.get_lines()[0]  # the difference (through its envelope if T is long)
+    np.testing.assert_allclose(line.get_ydata(), 0.001 * np.sin(40 * line.get_xdata()),
+                               atol=1e-15)
     assert body.get_ylabel() == "Δ z̈s (m/s²)"
     (legend,) = fig.legends
     assert [t.get_text() for t in legend.get_texts()] == ["controller c2 − controller c0"]

@@ -149,6 +149,29 @@ def _clip_start_up(ax, t: np.ndarray, curves: list[np.ndarray]) -> None:
             transform=ax.transAxes, ha="right", va="bottom", fontsize=7, color="0.3")
 
 
+ENVELOPE_BINS = 1000
+"""A time record longer than twice this many samples is drawn through its envelope: the
+smallest and the largest sample of each of this many stretches, in time order. A panel is
+at most about 700 pixels wide, so the eye cannot tell the envelope from the record (a
+10 s random road at 1 kHz: 2 000 points for 10 000), and the peaks stay exact."""
+
+
+def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The samples of y drawn for it: :data:`ENVELOPE_BINS` stretches' extremes, the first
+    and the last sample."""
+    n = y.size
+    if n <= 2 * ENVELOPE_BINS:
+        return t, y
+    width = -(-n // ENVELOPE_BINS)
+    padded = np.concatenate([y, np.full(width * ENVELOPE_BINS - n, y[-1])])
+    stretches = padded.reshape(ENVELOPE_BINS, width)
+    start = np.arange(ENVELOPE_BINS) * width
+    kept = np.concatenate([[0, n - 1], start + np.argmin(stretches, axis=1),
+                           start + np.argmax(stretches, axis=1)])
+    kept = np.unique(np.minimum(kept, n - 1))
+    return t[kept], y[kept]
+
+
 def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
     """The legend under the figure, outside every axes, in up to ``columns`` columns."""
     if handles is None:
@@ -252,7 +275,7 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                 curves = []
                 for i, c in enumerate(drawn):
                     for j, y in enumerate(_group(runs[c], names, meta, ratio)):
-                        line, = ax.plot(t, y, color=_COLOURS[i % len(_COLOURS)],
+                        line, = ax.plot(*_envelope(t, y), color=_COLOURS[i % len(_COLOURS)],
                                         ls=_LINE_STYLES[j % 4])
                         curves.append(y)
                         if j == 0:
@@ -331,7 +354,8 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                 delta = _group(runs[c], names, meta, ratio) - _group(runs[ref], names, meta,
                                                                      ratio)
                 for j, y in enumerate(delta):
-                    line, = ax.plot(t, y, color=_COLOURS[order.index((c, ref)) % len(_COLOURS)],
+                    line, = ax.plot(*_envelope(t, y),
+                                    color=_COLOURS[order.index((c, ref)) % len(_COLOURS)],
                                     ls=_LINE_STYLES[j % 4])
                     curves.append(y)
                     handles.setdefault((c, ref), line)
@@ -358,7 +382,7 @@ def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict
         for ax, name in zip([ax for axes in columns for ax in axes], names):
             for i, (c, by_name) in enumerate(curves.items()):
                 if name in by_name:
-                    ax.plot(t, by_name[name], color=f"C{i}", label=labels[c])
+                    ax.plot(*_envelope(t, by_name[name]), color=f"C{i}", label=labels[c])
             ax.set_ylabel(name)
         _title(fig, columns, split, title)
         _align(fig, columns, split)
