@@ -20,6 +20,7 @@ from suspctl.actuators.saturated import Saturated
 from suspctl.config.loader import load_experiment
 from suspctl.controllers.law import build
 from suspctl.controllers.linear import LinearController
+from suspctl.evaluation.self_powered import BRAKE, DRIVE, REGENERATION
 from suspctl.roads.wheels import road_profile
 from suspctl.simulation.closed_loop_run import initial_state
 from suspctl.simulation.nonlinear import simulate
@@ -116,8 +117,34 @@ def test_compiled_and_python_runs_agree_through_the_experiments_actuators(
     (7.3), which reads the vehicle's stroke velocity), on the model the engine runs."""
     exp = load_experiment(REPO / "experiments" / experiment)
     early = EARLY_BUMP if exp.inputs["bump"].type == "raised_cosine" else ()
-    model, law, road, dt, x0 = _loop(experiment, controller, shared_cache, duration=0.3,
-                                     overrides=early)
+    compiled, _ = _agree_through_the_actuators(experiment, controller, shared_cache, 0.3,
+                                               early)
+    assert np.ptp(compiled.xa) > 1.0  # the hydraulic force moved (N)
+
+
+@pytest.mark.parametrize("controller", ["tb3810_k_2_44", "self_powered_k_2_44"])
+def test_compiled_and_python_runs_agree_through_the_regeneration_circuit(controller,
+                                                                       shared_cache):
+    """The DC motor and circuit of Sect. 8.3 (8.17)-(8.24) on the quarter car, for 1 s of
+    ch8's ISO road: every mode of Table 8.1 and every switch state occur."""
+    compiled, chain = _agree_through_the_actuators("ch8_self_powered.yaml", controller,
+                                                   shared_cache, 1.0)
+    motor, = chain.actuators
+    n = compiled.commanded.shape[0]
+    c = motor.circuit(compiled.xa[:n], compiled.commanded / motor.force_constant,
+                      compiled.signals["stroke_velocity"][None])
+    assert set(c.mode.ravel().tolist()) == {DRIVE, BRAKE, REGENERATION}
+    assert np.any(c.polarity != 0) and np.any(~np.isfinite(c.resistor))
+    assert np.any(np.isfinite(c.resistor) & (c.polarity == 0))  # shorted
+    assert compiled.xa[n:, -1].min() > 0  # heat in R + Rvar (J)
+
+
+def _agree_through_the_actuators(experiment, controller, cache, duration, overrides=()):
+    """The run of ``controller`` through the experiment's actuator chain, compiled, and the
+    chain, after checking that the run is compiled and agrees with the Python run."""
+    exp = load_experiment(REPO / "experiments" / experiment)
+    model, law, road, dt, x0 = _loop(experiment, controller, cache, duration=duration,
+                                     overrides=overrides)
     chain = Chain(*(spec.build(exp.limits, model)
                     for spec in exp.controllers[controller].actuator))
     assert model.kernel() is not None and all(
@@ -129,7 +156,7 @@ def test_compiled_and_python_runs_agree_through_the_experiments_actuators(
         a, b = getattr(compiled, field), getattr(python, field)
         scale = np.max(np.abs(b), initial=1.0)
         np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12 * scale, err_msg=field)
-    assert np.ptp(compiled.xa) > 1.0  # the hydraulic force moved (N)
+    return compiled, chain
 
 
 def test_a_python_law_runs_with_compiled_parts_around_it(tmp_path):

@@ -29,17 +29,80 @@ which fixes σ = sgn v. The states of each motor are ec (V), with C·ėc = −p�
 capacitor delivers p·ec·i), and the heat Q (J) of R + Rvar, Q̇ = (R + Rvar)·i², so that
 ½C·ec² + Q + ∫F·v dt is conserved. The capacitor's energy W_C = ∫ p·ec·i dt of (8.26)
 is ½C(ec(0)² − ec²) (:meth:`RegenerativeMotor.capacitor_work`).
+
+The circuit and the states' rates are the functions below, which the engine runs compiled
+when the motor knows the vehicle's stroke-velocity array (``strokes``) and the methods
+call otherwise.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
 
-from suspctl.evaluation.self_powered import BRAKE, DRIVE, REGENERATION, classify
+from suspctl.actuators.protocol import no_begin
+from suspctl.evaluation.self_powered import BRAKE, DRIVE, REGENERATION, mode_codes
+from suspctl.kernels import Kernel, jitable
+from suspctl.vehicles.stroke_rates import stroke_velocity
+
+# The kernels' parameters: [R, ki, C, the vehicle's stroke-velocity array
+# (:mod:`suspctl.vehicles.stroke_rates`)].
+_STROKES = 3
+
+
+@jitable
+def circuit_state(R, ki, ec, i_star, v):
+    """Current, polarity, Rvar and mode (:class:`Circuit`) of motors with resistance R (Ω)
+    and force constant ki (N/A) for float arrays of capacitor voltages ec (V), desired
+    currents i* (A) and stroke velocities v (m/s) of one shape:
+    (8.17)–(8.24), see the module docstring. The switches put p·ec in the loop, whose
+    voltage p·ec − ki·v drives i through R + Rvar; Rvar = (p·ec − ki·v)/i* − R makes
+    i = i* wherever that is not negative, and elsewhere Rvar = 0 and the current falls
+    short."""
+    mode = mode_codes(R, ki, i_star, v)
+    sigma = np.where(v != 0, np.sign(v), np.sign(i_star))
+    emf, need = ki * np.abs(v), np.abs(i_star)
+    drive = mode == DRIVE
+    closed = ~drive | ((ec > emf) & (need > 0))  # S opens in drive below the back EMF
+    charging = (mode == REGENERATION) & (emf - ec >= R * need)
+    polarity = np.where((drive & closed) | charging, sigma,
+                        np.where((mode == BRAKE) & (ec > 0), -sigma, 0.0))
+    loop = polarity * ec - ki * v
+    # Closed, i* ≠ 0 (brake and regeneration have i·v < 0): R + Rvar for i = i*.
+    needed = np.where(closed, loop / np.where(closed, i_star, 1.0), 0.0)
+    exact = closed & (needed >= R)
+    resistor = np.where(exact, needed - R, np.where(closed, 0.0, np.inf))
+    current = np.where(exact, i_star, np.where(closed, loop / R, 0.0))
+    return current, polarity, resistor, mode
+
+
+@jitable
+def state_rate(resistance, capacitance, current, polarity, resistor):
+    """[ėc; Q̇] of the motors: C·ėc = −p·i, Q̇ = (R + Rvar)·i² (no heat with S open)."""
+    rvar = np.where(np.isfinite(resistor), resistor, 0.0)
+    heat = (resistance + rvar) * current**2
+    return np.concatenate((-polarity * current / capacitance, heat))
+
+
+@jitable
+def _kernel_circuit(p, xa, commanded, x):
+    """The circuit at a stage: ec = xa[:n], i* = F*/ki, v from the strokes array."""
+    ki = p[1]
+    return circuit_state(p[0], ki, xa[:commanded.size], commanded / ki,
+                         stroke_velocity(p[_STROKES:], x))
+
+
+def _applied(p, t, xa, commanded, x):
+    """F = ki·i."""
+    return p[1] * _kernel_circuit(p, xa, commanded, x)[0]
+
+
+def _rate(p, t, xa, commanded, x):
+    current, polarity, resistor, _ = _kernel_circuit(p, xa, commanded, x)
+    return state_rate(p[0], p[2], current, polarity, resistor)
 
 
 class Circuit(NamedTuple):
@@ -68,6 +131,9 @@ class RegenerativeMotor:
     """Storage capacitor C (F), one per motor."""
     initial_voltage: float
     """ec(0) (V)."""
+    strokes: np.ndarray | None = field(default=None, compare=False)
+    """The vehicle's stroke-velocity array (:mod:`suspctl.vehicles.stroke_rates`), which
+    the compiled run needs; None: the motor runs in Python only."""
 
     def __post_init__(self):
         for name in ("resistance", "force_constant", "capacitance"):
@@ -86,27 +152,10 @@ class RegenerativeMotor:
 
     def circuit(self, voltage, desired_current, velocity) -> Circuit:
         """Mode, switches, Rvar and current for capacitor voltages ec (V), desired currents
-        i* (A) and stroke velocities v (m/s) (see the module docstring). The switches put
-        p·ec in the loop, whose voltage p·ec − ki·v drives i through R + Rvar; Rvar =
-        (p·ec − ki·v)/i* − R makes i = i* wherever that is not negative, and elsewhere
-        Rvar = 0 and the current falls short."""
-        R, ki = self.resistance, self.force_constant
-        ec, i_star, v = (np.asarray(a, dtype=float) for a in (voltage, desired_current, velocity))
-        mode = classify(R, ki, i_star, v)
-        sigma = np.where(v != 0, np.sign(v), np.sign(i_star))
-        emf, need = ki * np.abs(v), np.abs(i_star)
-        drive = mode == DRIVE
-        closed = ~drive | ((ec > emf) & (need > 0))  # S opens in drive below the back EMF
-        charging = (mode == REGENERATION) & (emf - ec >= R * need)
-        polarity = np.where((drive & closed) | charging, sigma,
-                            np.where((mode == BRAKE) & (ec > 0), -sigma, 0.0))
-        loop = polarity * ec - ki * v
-        # Closed, i* ≠ 0 (brake and regeneration have i·v < 0): R + Rvar for i = i*.
-        needed = np.divide(loop, i_star, out=np.zeros_like(loop), where=closed)
-        exact = closed & (needed >= R)
-        resistor = np.where(exact, needed - R, np.where(closed, 0.0, np.inf))
-        current = np.where(exact, i_star, np.where(closed, loop / R, 0.0))
-        return Circuit(current, polarity, resistor, mode)
+        i* (A) and stroke velocities v (m/s) (:func:`circuit_state`)."""
+        return Circuit(*circuit_state(self.resistance, self.force_constant,
+                                      *(np.asarray(a, dtype=float)
+                                        for a in (voltage, desired_current, velocity))))
 
     def capacitor_work(self, voltage) -> np.ndarray:
         """W_C = ∫ p·ec·i dt of (8.26) from t = 0 (J): ½C(ec(0)² − ec²); negative when the
@@ -132,6 +181,14 @@ class _MotorRun:
                    x: np.ndarray) -> None:
         pass
 
+    def kernel(self) -> Kernel | None:
+        m = self.motor
+        if m.strokes is None:
+            return None
+        params = np.concatenate([[m.resistance, m.force_constant, m.capacitance],
+                                 m.strokes]).astype(float)
+        return Kernel({"begin": no_begin, "applied": _applied, "rate": _rate}, params)
+
     def _circuit(self, xa: np.ndarray, commanded: np.ndarray, x: np.ndarray) -> Circuit:
         ec = xa[:self.n]
         key = ec.tobytes() + np.asarray(commanded).tobytes() + x.tobytes()
@@ -147,6 +204,5 @@ class _MotorRun:
     def derivative(self, t: float, xa: np.ndarray, commanded: np.ndarray,
                    x: np.ndarray) -> np.ndarray:
         c = self._circuit(xa, commanded, x)
-        rvar = np.where(np.isfinite(c.resistor), c.resistor, 0.0)  # open: i = 0, no heat
-        heat = (self.motor.resistance + rvar) * c.current**2
-        return np.concatenate([-c.polarity * c.current / self.motor.capacitance, heat])
+        return state_rate(self.motor.resistance, self.motor.capacitance, c.current,
+                          c.polarity, c.resistor)

@@ -42,12 +42,13 @@ class DCMotorRegenerativeSpec(ActuatorSpec, LoopMetrics, RunAccount, DrawnStates
     states_caption: ClassVar[str] = "the capacitor voltage of the regeneration circuit"
 
     def build(self, limits: Limits, model) -> RegenerativeMotor:
-        """One motor per actuator of ``model``, across its stroke velocity."""
-        return self._motor(model.stroke_velocity)
+        """One motor per actuator of ``model``, across its stroke velocity (in the compiled
+        run: the array ``stroke_parameters`` of :mod:`suspctl.vehicles.stroke_rates`)."""
+        return self._motor(model.stroke_velocity, getattr(model, "stroke_parameters", None))
 
-    def _motor(self, stroke_velocity) -> RegenerativeMotor:
+    def _motor(self, stroke_velocity, strokes=None) -> RegenerativeMotor:
         return RegenerativeMotor(stroke_velocity, self.resistance, self.force_constant,
-                                 self.capacitance, self.initial_voltage)
+                                 self.capacitance, self.initial_voltage, strokes)
 
     def run_metrics(self, run, signals: dict, limits: Limits, dt: float) -> dict:
         """The run's energy account through the circuit (capacitor work W_C of (8.26),

@@ -53,6 +53,7 @@ from suspctl.errors import SuspctlError
 from suspctl.controllers.closed_loop import ClosedLoop, close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.frequency import response
+from suspctl.kernels import jitable
 from suspctl.roads.iso8608 import Iso8608Spec
 from suspctl.vehicles.linear_plant import LinearPlant
 
@@ -79,9 +80,16 @@ WHITE_NOISE_BAND = (1e-4, 1e5)
 def classify(resistance: float, force_constant: float, current, velocity) -> np.ndarray:
     """Table 8.1 by the mode variable γ = (R/ki)(i/v) (8.14): the code (DRIVE, BRAKE,
     REGENERATION) of each (i, v) pair (A, m/s)."""
-    iv = np.asarray(current, dtype=float) * np.asarray(velocity, dtype=float)
-    v2 = np.asarray(velocity, dtype=float) ** 2
-    brake = resistance * iv <= -force_constant * v2
+    return mode_codes(resistance, force_constant, np.asarray(current, dtype=float),
+                      np.asarray(velocity, dtype=float))
+
+
+@jitable
+def mode_codes(resistance, force_constant, current, velocity):
+    """:func:`classify` of float arrays of currents i and velocities v (one shape), the
+    form kernels call (the circuit of Sect. 8.3, :mod:`suspctl.actuators.dc_motor`)."""
+    iv = current * velocity
+    brake = resistance * iv <= -force_constant * velocity**2
     return np.where(iv >= 0, DRIVE, np.where(brake, BRAKE, REGENERATION))
 
 
