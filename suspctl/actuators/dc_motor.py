@@ -44,8 +44,8 @@ from typing import NamedTuple
 import numpy as np
 
 from suspctl.actuators.protocol import no_begin
-from suspctl.evaluation.self_powered import BRAKE, DRIVE, REGENERATION, mode_codes
-from suspctl.kernels import Kernel, jitable
+from suspctl.evaluation.self_powered import BRAKE, DRIVE, REGENERATION, mode_code
+from suspctl.kernels import Kernel, compiled, jitable, vector
 from suspctl.vehicles.stroke_rates import stroke_velocity
 
 # The kernels' parameters: [R, ki, C, the vehicle's stroke-velocity array
@@ -54,28 +54,42 @@ _STROKES = 3
 
 
 @jitable
-def circuit_state(R, ki, ec, i_star, v):
-    """Current, polarity, Rvar and mode (:class:`Circuit`) of motors with resistance R (Ω)
-    and force constant ki (N/A) for float arrays of capacitor voltages ec (V), desired
-    currents i* (A) and stroke velocities v (m/s) of one shape:
-    (8.17)–(8.24), see the module docstring. The switches put p·ec in the loop, whose
-    voltage p·ec − ki·v drives i through R + Rvar; Rvar = (p·ec − ki·v)/i* − R makes
-    i = i* wherever that is not negative, and elsewhere Rvar = 0 and the current falls
-    short."""
-    mode = mode_codes(R, ki, i_star, v)
-    sigma = np.where(v != 0, np.sign(v), np.sign(i_star))
-    emf, need = ki * np.abs(v), np.abs(i_star)
+def switches(R, ki, ec, i_star, v):
+    """Current i (A), polarity p, Rvar (Ω) and mode (:class:`Circuit`) of one motor with
+    resistance R (Ω) and force constant ki (N/A) at capacitor voltage ec (V), desired
+    current i* (A) and stroke velocity v (m/s): (8.17)–(8.24), see the module docstring.
+    The switches put p·ec in the loop, whose voltage p·ec − ki·v drives i through
+    R + Rvar; Rvar = (p·ec − ki·v)/i* − R makes i = i* wherever that is not negative, and
+    elsewhere Rvar = 0 and the current falls short."""
+    mode = mode_code(R, ki, i_star, v)
+    sigma = np.sign(v) if v != 0 else np.sign(i_star)
+    emf, need = ki * abs(v), abs(i_star)
     drive = mode == DRIVE
-    closed = ~drive | ((ec > emf) & (need > 0))  # S opens in drive below the back EMF
-    charging = (mode == REGENERATION) & (emf - ec >= R * need)
-    polarity = np.where((drive & closed) | charging, sigma,
-                        np.where((mode == BRAKE) & (ec > 0), -sigma, 0.0))
+    closed = not drive or (ec > emf and need > 0)  # S opens in drive below the back EMF
+    if (drive and closed) or (mode == REGENERATION and emf - ec >= R * need):
+        polarity = sigma  # driving (8.18), or charging (8.23)
+    elif mode == BRAKE and ec > 0:
+        polarity = -sigma  # (8.21)
+    else:
+        polarity = 0.0  # S open (8.19), or shorted: empty capacitor, (8.24)
+    if not closed:
+        return 0.0, polarity, np.inf, mode
     loop = polarity * ec - ki * v
-    # Closed, i* ≠ 0 (brake and regeneration have i·v < 0): R + Rvar for i = i*.
-    needed = np.where(closed, loop / np.where(closed, i_star, 1.0), 0.0)
-    exact = closed & (needed >= R)
-    resistor = np.where(exact, needed - R, np.where(closed, 0.0, np.inf))
-    current = np.where(exact, i_star, np.where(closed, loop / R, 0.0))
+    needed = loop / i_star  # closed: i* ≠ 0 (brake and regeneration have i·v < 0)
+    if needed >= R:  # R + Rvar for i = i*
+        return i_star, polarity, needed - R, mode
+    return loop / R, polarity, 0.0, mode
+
+
+@jitable
+def circuit_state(R, ki, ec, i_star, v):
+    """:func:`switches` of each motor, for float arrays (one size) of ec, i* and v."""
+    n = ec.size
+    current, polarity, resistor = np.empty(n), np.empty(n), np.empty(n)
+    mode = np.empty(n, np.int64)
+    for j in range(n):
+        current[j], polarity[j], resistor[j], mode[j] = switches(R, ki, ec[j], i_star[j],
+                                                                  v[j])
     return current, polarity, resistor, mode
 
 
@@ -152,10 +166,12 @@ class RegenerativeMotor:
 
     def circuit(self, voltage, desired_current, velocity) -> Circuit:
         """Mode, switches, Rvar and current for capacitor voltages ec (V), desired currents
-        i* (A) and stroke velocities v (m/s) (:func:`circuit_state`)."""
-        return Circuit(*circuit_state(self.resistance, self.force_constant,
-                                      *(np.asarray(a, dtype=float)
-                                        for a in (voltage, desired_current, velocity))))
+        i* (A) and stroke velocities v (m/s) (:func:`switches`)."""
+        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float)
+                                       for a in (voltage, desired_current, velocity)))
+        state = compiled(circuit_state)(self.resistance, self.force_constant,
+                                        *(vector(a.ravel()) for a in arrays))
+        return Circuit(*(a.reshape(arrays[0].shape) for a in state))
 
     def capacitor_work(self, voltage) -> np.ndarray:
         """W_C = ∫ p·ec·i dt of (8.26) from t = 0 (J): ½C(ec(0)² − ec²); negative when the

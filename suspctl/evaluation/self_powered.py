@@ -53,7 +53,7 @@ from suspctl.errors import SuspctlError
 from suspctl.controllers.closed_loop import ClosedLoop, close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.frequency import response
-from suspctl.kernels import jitable
+from suspctl.kernels import compiled, jitable, vector
 from suspctl.roads.iso8608 import Iso8608Spec
 from suspctl.vehicles.linear_plant import LinearPlant
 
@@ -80,17 +80,30 @@ WHITE_NOISE_BAND = (1e-4, 1e5)
 def classify(resistance: float, force_constant: float, current, velocity) -> np.ndarray:
     """Table 8.1 by the mode variable γ = (R/ki)(i/v) (8.14): the code (DRIVE, BRAKE,
     REGENERATION) of each (i, v) pair (A, m/s)."""
-    return mode_codes(resistance, force_constant, np.asarray(current, dtype=float),
-                      np.asarray(velocity, dtype=float))
+    i, v = np.broadcast_arrays(np.asarray(current, dtype=float),
+                               np.asarray(velocity, dtype=float))
+    codes = compiled(_mode_codes)(resistance, force_constant, vector(i.ravel()),
+                                  vector(v.ravel()))
+    return codes.reshape(i.shape)
 
 
 @jitable
-def mode_codes(resistance, force_constant, current, velocity):
-    """:func:`classify` of float arrays of currents i and velocities v (one shape), the
-    form kernels call (the circuit of Sect. 8.3, :mod:`suspctl.actuators.dc_motor`)."""
+def mode_code(resistance, force_constant, current, velocity):
+    """:func:`classify` of one (i, v) pair (floats), the form kernels call (the circuit of
+    Sect. 8.3, :mod:`suspctl.actuators.dc_motor`)."""
     iv = current * velocity
-    brake = resistance * iv <= -force_constant * velocity**2
-    return np.where(iv >= 0, DRIVE, np.where(brake, BRAKE, REGENERATION))
+    if iv >= 0:
+        return DRIVE
+    if resistance * iv <= -force_constant * (velocity * velocity):
+        return BRAKE
+    return REGENERATION
+
+
+def _mode_codes(resistance, force_constant, current, velocity):
+    codes = np.empty(current.size, np.int64)
+    for j in range(current.size):
+        codes[j] = mode_code(resistance, force_constant, current[j], velocity[j])
+    return codes
 
 
 def mode_times(codes: np.ndarray, dt: float) -> dict[str, float]:
