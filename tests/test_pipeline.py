@@ -119,17 +119,19 @@ def test_reports_are_deterministic_apart_from_the_date(small_file, tmp_path):
 
 
 def _pdf_text(data: bytes) -> bytes:
-    """The PDF's streams decoded (reportlab writes ASCII85 over Flate)."""
+    """The PDF's streams decoded: Flate, binary or under ASCII85 (the end of line before
+    ``endstream`` is left over after the compressed data, not stripped from it: a binary
+    stream may end in bytes that look like white space)."""
     import base64
     import zlib
 
     out = b""
     for m in re.finditer(rb"stream\r?\n(.*?)endstream", data, re.S):
-        raw = m[1].strip()
-        if raw.endswith(b"~>"):
-            raw = base64.a85decode(raw[:-2])
+        raw = m[1]
+        if raw.rstrip().endswith(b"~>"):
+            raw = base64.a85decode(raw.rstrip()[:-2])
         try:
-            out += zlib.decompress(raw)
+            out += zlib.decompressobj().decompress(raw)
         except zlib.error:
             out += raw
     return out
