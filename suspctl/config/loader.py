@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import copy
 import re
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -148,9 +149,18 @@ def read_text(path: Path, limit: int = MAX_BYTES) -> str:
                               key=f"line {line}") from None
 
 
+@lru_cache(maxsize=64)
+def _parsed(text: str, file: str) -> Any:
+    """:func:`parse_yaml`, kept for texts read again in one process (a reproduce-all reads
+    each experiment file three times: PyYAML's pure-Python parser is most of a warm run's
+    time); an error is raised anew each time."""
+    return parse_yaml(text, file)
+
+
 def read_yaml(path: Path) -> dict:
-    """The file's mapping; YAML syntax errors and unsafe tags name the line."""
-    data = parse_yaml(read_text(path), str(path))
+    """The file's mapping (a copy of its own); YAML syntax errors and unsafe tags name the
+    line."""
+    data = copy.deepcopy(_parsed(read_text(path), str(path)))
     if not isinstance(data, dict):
         raise ExperimentError("the file must hold a mapping of keys", file=str(path))
     return data
