@@ -9,8 +9,8 @@ from suspctl.limits import Limits
 from suspctl.controllers.closed_loop import close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.self_powered import (BRAKE, DRIVE, MODES, REGENERATION, Mode,
-                                             charging_bound, classify, criterion,
-                                             iso_road_psd, mode_times, power_balance_bound,
+                                             charging_bound, criterion, iso_road_psd,
+                                             mode_code, mode_times, power_balance_bound,
                                              sign_map, white_noise_criterion,
                                              white_noise_powers)
 from suspctl.roads.iso8608 import Iso8608Spec
@@ -43,7 +43,7 @@ def test_the_mode_variable_finds_the_zones_of_fig_8_6():
     expected = [DRIVE, DRIVE, DRIVE, REGENERATION, REGENERATION, BRAKE, BRAKE, BRAKE]
     for v in (0.5, -0.5):
         i = gammas * ki * v / R  # γ = (R/ki)(i/v), exact in binary
-        codes = classify(R, ki, i, v)
+        codes = np.array([mode_code(R, ki, x, v) for x in i])
         assert codes.tolist() == expected
         pa, ps = ki * v * i, R * i**2 + ki * v * i  # (8.4), (8.5)
         zone_i, zone_ii = (pa >= 0) & (ps >= 0), (pa < 0) & (ps >= 0)
@@ -51,7 +51,7 @@ def test_the_mode_variable_finds_the_zones_of_fig_8_6():
         assert np.array_equal(codes == DRIVE, zone_i)
         assert np.array_equal(codes == BRAKE, zone_ii)
         assert np.array_equal(codes == REGENERATION, zone_iii)
-    assert classify(R, ki, [3.0, -3.0, 0.0], 0.0).tolist() == [DRIVE] * 3  # at rest
+    assert [mode_code(R, ki, x, 0.0) for x in (3.0, -3.0, 0.0)] == [DRIVE] * 3  # at rest
     assert MODES[BRAKE] is Mode.BRAKE
 
 

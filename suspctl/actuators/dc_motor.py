@@ -12,7 +12,7 @@ the capacitor's voltage p·ec in the loop (p = ±1, or 0 when shorted),
     i = (p·ec − ki·v) / (R + Rvar)                                 (8.17), (8.20), (8.22)
 
 and the desired current i* = F*/ki (F* the controller's force) picks the mode by γ of
-(8.14) (:func:`suspctl.evaluation.self_powered.classify`); σ = sgn v (sgn i* at v = 0):
+(8.14) (:func:`suspctl.evaluation.self_powered.mode_code`); σ = sgn v (sgn i* at v = 0):
 
 - drive, γ ≥ 0: p = σ, Rvar = (ec − ki|v|)/|i*| − R (8.18), set to 0 when negative (the
   capacitor cannot make i*: the force falls short); S opens (i = 0) when ec ≤ ki|v|
@@ -129,7 +129,7 @@ class Circuit(NamedTuple):
     resistor: np.ndarray
     """Rvar (Ω); inf when switch S is open."""
     mode: np.ndarray
-    """Codes of :func:`suspctl.evaluation.self_powered.classify` for i*."""
+    """Codes of :func:`suspctl.evaluation.self_powered.mode_code` for i*."""
 
 
 @dataclass(frozen=True)

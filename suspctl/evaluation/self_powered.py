@@ -38,7 +38,7 @@ of (8.9)), so Table 8.1 reads:
     γ ≤ −1       Zone II   Pa < 0, Ps ≥ 0   brake mode
     −1 < γ < 0   Zone III  Pa < 0, Ps < 0   regeneration mode
 
-:func:`classify` decides without dividing by v: i·v ≥ 0 is γ ≥ 0 (v = 0 counts as drive:
+:func:`mode_code` decides without dividing by v: i·v ≥ 0 is γ ≥ 0 (v = 0 counts as drive:
 the motor is at rest and any current needs the source), R·i·v ≤ −ki·v² is γ ≤ −1.
 """
 
@@ -53,13 +53,13 @@ from suspctl.errors import SuspctlError
 from suspctl.controllers.closed_loop import ClosedLoop, close_loop
 from suspctl.controllers.linear import LinearController
 from suspctl.evaluation.frequency import response
-from suspctl.kernels import compiled, jitable, vector
+from suspctl.kernels import jitable
 from suspctl.roads.iso8608 import Iso8608Spec
 from suspctl.vehicles.linear_plant import LinearPlant
 
 
 class Mode(str, Enum):
-    """The working modes of Table 8.1, in the order of their codes from :func:`classify`."""
+    """The working modes of Table 8.1, in the order of their codes from :func:`mode_code`."""
 
     DRIVE = "drive"
     """Zone I: the source drives the motor (Pa ≥ 0, Ps ≥ 0)."""
@@ -71,26 +71,17 @@ class Mode(str, Enum):
 
 MODES = tuple(Mode)
 DRIVE, BRAKE, REGENERATION = range(3)
-"""Codes of :func:`classify`: MODES[code] is the mode."""
+"""Codes of :func:`mode_code`: MODES[code] is the mode."""
 
 WHITE_NOISE_BAND = (1e-4, 1e5)
 """ω range (rad/s) of the white-noise frequency integral (as for the H2 norm)."""
 
 
-def classify(resistance: float, force_constant: float, current, velocity) -> np.ndarray:
-    """Table 8.1 by the mode variable γ = (R/ki)(i/v) (8.14): the code (DRIVE, BRAKE,
-    REGENERATION) of each (i, v) pair (A, m/s)."""
-    i, v = np.broadcast_arrays(np.asarray(current, dtype=float),
-                               np.asarray(velocity, dtype=float))
-    codes = compiled(_mode_codes)(resistance, force_constant, vector(i.ravel()),
-                                  vector(v.ravel()))
-    return codes.reshape(i.shape)
-
-
 @jitable
 def mode_code(resistance, force_constant, current, velocity):
-    """:func:`classify` of one (i, v) pair (floats), the form kernels call (the circuit of
-    Sect. 8.3, :mod:`suspctl.actuators.dc_motor`)."""
+    """Table 8.1 by the mode variable γ = (R/ki)(i/v) (8.14): the code (DRIVE, BRAKE,
+    REGENERATION) of one (i, v) pair (A, m/s), as the circuit of Sect. 8.3
+    (:mod:`suspctl.actuators.dc_motor`) calls it, compiled or not."""
     iv = current * velocity
     if iv >= 0:
         return DRIVE
@@ -99,15 +90,8 @@ def mode_code(resistance, force_constant, current, velocity):
     return REGENERATION
 
 
-def _mode_codes(resistance, force_constant, current, velocity):
-    codes = np.empty(current.size, np.int64)
-    for j in range(current.size):
-        codes[j] = mode_code(resistance, force_constant, current[j], velocity[j])
-    return codes
-
-
 def mode_times(codes: np.ndarray, dt: float) -> dict[str, float]:
-    """Time (s) spent in each mode: dt for each code of :func:`classify`, one per step."""
+    """Time (s) spent in each mode: dt for each code of :func:`mode_code`, one per step."""
     counts = np.bincount(np.asarray(codes).ravel(), minlength=len(MODES))
     return {m.value: float(c * dt) for m, c in zip(MODES, counts)}
 
