@@ -280,6 +280,7 @@ def reproduce_all(
     Prints each experiment's time and the estimated time left, and at the end how many
     published numbers are reproduced. With processes or dask, independent experiments (and
     their sweep points and Monte Carlo batches) are computed side by side."""
+    from suspctl.cache import Cache
     from suspctl.config.loader import load_experiment
     from suspctl.pipeline import api
     from suspctl.reporting.folders import read_metrics
@@ -349,7 +350,8 @@ def reproduce_all(
         except SuspctlError as e:  # the executor itself (an unreachable scheduler)
             _fail(e)
     try:
-        index = write_index(out, _loaded(files))
+        index = write_index(out, _loaded(files),
+                            None if force else Cache(cache_dir or api.default_cache_dir()))
     except OSError as e:
         _say_error(f"{out}: cannot write the index: {e.strerror}")
         codes.add(EXIT_COMPUTATION_FAILED)

@@ -301,9 +301,9 @@ def test_list_cache_and_reproduce_all(small_file, write_experiment, small_data, 
     assert Path("out/index.html").exists() and Path("out/small/report.pdf").exists()
     again = _run("reproduce-all", "--experiments", str(folder), "--out", "out")
     assert "1 experiments: 0 computed, 1 cached, 0 failed" in again.stdout
-    ls = _run("cache", "ls")
-    assert "8 entries" in ls.stdout
-    assert "removed 8 entries" in _run("cache", "clean").stdout
+    ls = _run("cache", "ls")  # the experiment's 8 and the index's PDF, kept once
+    assert "9 entries" in ls.stdout and "index of out" in ls.stdout
+    assert "removed 9 entries" in _run("cache", "clean").stdout
 
 
 @pytest.mark.usefixtures("one_pixel_figures")

@@ -7,8 +7,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
+from suspctl.cache import Cache
+from suspctl.errors import WriteFailed
 from suspctl.evaluation.iso2631_comfort import scale_text
-from suspctl.fingerprint import digest
+from suspctl.fingerprint import digest, stage_key
 from suspctl.reporting.settings import fmt, percent
 from suspctl.reporting.document import Document, Heading, Link, Paragraph, Styled, Table
 from suspctl.reporting.folders import ReportFolder, book_reports, override_text
@@ -142,11 +146,25 @@ def index_document(reports: Path, loaded: dict | None = None) -> Document:
     return doc
 
 
-def write_index(reports: Path, loaded: dict | None = None) -> Path:
+def write_index(reports: Path, loaded: dict | None = None, cache: Cache | None = None) -> Path:
     """reports/index.html and reports/report.pdf from the metrics.json files below;
-    ``loaded`` as in :func:`index_document`."""
+    ``loaded`` as in :func:`index_document`. The PDF is kept in ``cache`` under the hash of
+    the document (and of the code and libraries that render it), so that an index whose
+    reports have not changed is not laid out again (about a second for the book's 31)."""
     doc = index_document(reports, loaded)
-    (reports / "report.pdf").write_bytes(render_pdf(doc, {}))
+    key = stage_key("index", repr(doc), [])
+    kept = cache.get("index", key) if cache is not None else None
+    if kept is None:
+        pdf = render_pdf(doc, {})
+        if cache is not None:
+            try:
+                cache.put("index", key, np.frombuffer(pdf, dtype=np.uint8))
+                cache.label({("index", key): f"index of {reports}"})
+            except WriteFailed:
+                pass  # not kept: laid out again next time, the index itself is written
+    else:
+        pdf = kept.tobytes()
+    (reports / "report.pdf").write_bytes(pdf)
     path = reports / "index.html"
     path.write_text(render_html(doc))
     return path
