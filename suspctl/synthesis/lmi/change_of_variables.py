@@ -30,10 +30,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import cvxpy as cp
 import numpy as np
 
 from suspctl.errors import SynthesisFailed
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.finite_frequency import SlackTerms
 from suspctl.synthesis.lmi.problem_data import DesignData
 

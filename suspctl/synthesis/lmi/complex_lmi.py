@@ -8,8 +8,9 @@ book prints the equivalent [[S1, S2], [−S2, S1]], the same matrix for a skew S
 
 from __future__ import annotations
 
-import cvxpy as cp
 import numpy as np
+
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 
 
 def real_form(H):

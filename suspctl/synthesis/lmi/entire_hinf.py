@@ -20,11 +20,11 @@ from __future__ import annotations
 
 from typing import Literal
 
-import cvxpy as cp
 import numpy as np
 from pydantic import Field
 
 from suspctl.section import Positive
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
 from suspctl.synthesis.lmi.problem_data import DesignData
 from suspctl.synthesis.lmi.program import Outcome, solve_blocks

@@ -81,12 +81,12 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any, Literal
 
-import cvxpy as cp
 import numpy as np
 from pydantic import Field, model_validator
 
 from suspctl.section import Positive, Section
 from suspctl.controllers.linear import LinearController
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.complex_lmi import real_form
 from suspctl.artifacts.design import Bound, Table
 from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution

@@ -61,12 +61,12 @@ from dataclasses import asdict, replace
 from itertools import product
 from typing import Literal
 
-import cvxpy as cp
 import numpy as np
 from pydantic import Field, model_validator
 
 from suspctl.section import Positive
 from suspctl.evaluation.delay_stability import DelayedLoop, certify_delayed
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.complex_lmi import real_form
 from suspctl.actuators.delayed import DelayedSpec
 from suspctl.artifacts.design import Bound, Table

@@ -57,7 +57,6 @@ from __future__ import annotations
 
 from typing import Annotated, ClassVar, Literal, Union
 
-import cvxpy as cp
 import numpy as np
 from pydantic import Field, field_validator, model_validator
 from scipy.linalg import block_diag
@@ -69,6 +68,7 @@ from suspctl.controllers.load_dependent import LoadDependentGain
 from suspctl.artifacts.design import Bound, Design, LmiRecord, Status
 from suspctl.errors import ExperimentError, SynthesisFailed
 from suspctl.evaluation.generalized_h2 import generalized_h2_norm, gramian, h2_norm
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.design import LmiDesignSpec, lmi_margins
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data, in_coordinates
 from suspctl.synthesis.lmi.program import LmiProgram, Outcome

@@ -31,7 +31,6 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import ClassVar, Literal
 
-import cvxpy as cp
 import numpy as np
 from pydantic import Field
 from scipy.linalg import block_diag
@@ -42,6 +41,7 @@ from suspctl.controllers.linear import LinearController
 from suspctl.errors import ExperimentError
 from suspctl.synthesis.lmi import change_of_variables as cov
 from suspctl.artifacts.design import Design
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
 from suspctl.synthesis.lmi.finite_frequency import (BandPerformance, SlackHinfDesign,
                                                     SlackTerms)

@@ -29,8 +29,9 @@ import warnings
 from dataclasses import dataclass, field
 from typing import Any
 
-import cvxpy as cp
 import numpy as np
+
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 
 EPS = 1e-9
 MARGIN = 1e-7
@@ -53,7 +54,6 @@ attains, and γ is what the point phase (3) finds certifies."""
 BISECTION_RTOL = 1e-3
 """Phase (3) locates λ to this relative width (γ² to a thousandth of its distance from
 the optimum)."""
-OPTIMAL_INACCURATE = cp.OPTIMAL_INACCURATE
 
 
 @dataclass
@@ -129,7 +129,7 @@ class LmiProgram:
             return Outcome("solver_failed", None, solver, time.perf_counter() - start,
                            f"no strictly feasible point within {backoffs[-1]:g} of the optimum "
                            f"({second.status})")
-        notes = ["inaccurate"] if OPTIMAL_INACCURATE in (first.status, second.status) else []
+        notes = ["inaccurate"] if cp.OPTIMAL_INACCURATE in (first.status, second.status) else []
         if backoff != backoffs[0]:
             margin = self._approach(optimum)
             notes.append(f"γ² {float(objective.value) / best - 1:.2g} above the optimum at a "

@@ -59,7 +59,6 @@ from dataclasses import replace
 from itertools import product
 from typing import Literal
 
-import cvxpy as cp
 import numpy as np
 from pydantic import Field, field_validator, model_validator
 
@@ -71,6 +70,7 @@ from suspctl.artifacts.design import Design, LmiRecord, Status
 from suspctl.errors import ExperimentError
 from suspctl.evaluation.sampled_stability import sampled_certificate
 from suspctl.synthesis.base import given_once
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.design import LmiDesignSpec, lmi_margins
 from suspctl.synthesis.kept import Kept
 from suspctl.synthesis.lmi.problem_data import DesignData, design_data

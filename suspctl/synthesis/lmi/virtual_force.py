@@ -36,13 +36,13 @@ from __future__ import annotations
 import dataclasses
 from typing import Literal
 
-import cvxpy as cp
 import numpy as np
 
 from suspctl.artifacts.design import Bound
 from suspctl.errors import ExperimentError
 from suspctl.limits import Limits
 from suspctl.section import Positive
+from suspctl.synthesis.lmi import lazy_cvxpy as cp
 from suspctl.synthesis.lmi.design import LmiDesignSpec, Solution
 from suspctl.synthesis.lmi.problem_data import DesignData, in_coordinates
 from suspctl.synthesis.lmi.program import solve_blocks
