@@ -93,7 +93,7 @@ def test_samples_do_not_depend_on_their_count(study_data, write_experiment):
     small = load_experiment(write_experiment(study_data)).monte_carlo
     study_data["monte_carlo"]["samples"] = 12
     large = load_experiment(write_experiment(study_data, "large.yaml")).monte_carlo
-    assert [large.draw(i) for i in range(6)] == [small.draw(i) for i in range(6)]
+    assert large.drawn(0, 6) == small.drawn(0, 6)
     drawn = [s["mu"] for b in large.batches() for s in b]
     assert min(drawn) >= 34.0 and max(drawn) <= 46.0 and len(set(drawn)) == 12
 

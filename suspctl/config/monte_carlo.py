@@ -38,7 +38,7 @@ class _Interval(Section):
 class Uniform(_Interval):
     distribution: Literal["uniform"]
 
-    def quantile(self, u: float) -> float:
+    def quantile(self, u: np.ndarray) -> np.ndarray:
         return self.low + u * (self.high - self.low)
 
 
@@ -47,10 +47,10 @@ class Normal(Section):
     mean: float
     std: Positive
 
-    def quantile(self, u: float) -> float:
+    def quantile(self, u: np.ndarray) -> np.ndarray:
         from scipy.stats import norm
 
-        return float(norm.ppf(u, loc=self.mean, scale=self.std))
+        return norm.ppf(u, loc=self.mean, scale=self.std)
 
 
 class TruncatedNormal(_Interval):
@@ -60,12 +60,12 @@ class TruncatedNormal(_Interval):
     mean: float
     std: Positive
 
-    def quantile(self, u: float) -> float:
+    def quantile(self, u: np.ndarray) -> np.ndarray:
         from scipy.stats import truncnorm
 
         a, b = (self.low - self.mean) / self.std, (self.high - self.mean) / self.std
-        return float(np.clip(truncnorm.ppf(u, a, b, loc=self.mean, scale=self.std),
-                             self.low, self.high))
+        return np.clip(truncnorm.ppf(u, a, b, loc=self.mean, scale=self.std),
+                       self.low, self.high)
 
 
 Distribution = Annotated[Union[Uniform, Normal, TruncatedNormal],
@@ -84,15 +84,17 @@ class MonteCarloSpec(Section):
     call (linear loops) and stored together; a larger sweep reuses the batches of a
     smaller one with the same seed."""
 
-    def draw(self, i: int) -> dict[str, float]:
-        """Sample i's parameters (see the module doc)."""
-        out = {}
+    def drawn(self, start: int, stop: int) -> list[dict[str, float]]:
+        """The parameters of samples start to stop − 1 (see the module doc), each
+        distribution's quantile taken at all their uniform numbers in one call."""
+        columns = {}
         for name, dist in self.parameters.items():
-            rng = np.random.default_rng([self.seed, i, zlib.crc32(name.encode())])
-            out[name] = float(dist.quantile(float(rng.random())))
-        return out
+            u = [np.random.default_rng([self.seed, i, zlib.crc32(name.encode())]).random()
+                 for i in range(start, stop)]
+            columns[name] = dist.quantile(np.array(u)).tolist()
+        return [dict(zip(columns, values)) for values in zip(*columns.values())]
 
     def batches(self) -> list[list[dict[str, float]]]:
         """The samples' parameters, in batches of ``batch``."""
-        return [[self.draw(i) for i in range(start, min(start + self.batch, self.samples))]
+        return [self.drawn(start, min(start + self.batch, self.samples))
                 for start in range(0, self.samples, self.batch)]
