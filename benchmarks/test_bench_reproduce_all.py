@@ -8,7 +8,9 @@ minutes; each run starts from an empty cache. The measure is wall time (the CPU 
 the calling process leaves out its workers'); the CPU seconds of the process and its
 workers are reported beside it, which tells a machine without a free core from a pool
 that does not divide the work. The pool runs first, so that compiling the kernels, when
-they are not in their on-disk cache yet, counts against it.
+they are not in their on-disk cache yet, counts against it. The goal, "about half" the
+serial wall time, is 1.8× faster: two processes, less the longest experiment's tail; it is
+met only on a machine with its second core free.
 """
 
 from __future__ import annotations
@@ -70,5 +72,5 @@ def test_reproduce_all_serially(benchmark, folder, targets):
     if "jobs2" in WALL:
         targets.ratio("reproduce-all of the shortened experiments, --jobs 2, wall time "
                       f"(CPU {CPU['jobs2']:.0f} s against {CPU['serial']:.0f} s)",
-                      goal=1.0, ours=WALL["jobs2"], peer=WALL["serial"],
+                      goal=1.8, ours=WALL["jobs2"], peer=WALL["serial"],
                       peer_name="serial")
