@@ -18,7 +18,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.linalg import matrix_balance, solve_continuous_lyapunov
-from scipy.optimize import minimize_scalar
 
 from suspctl.controllers.closed_loop import ClosedLoop
 
@@ -60,6 +59,8 @@ def sigma_of(G: np.ndarray) -> np.ndarray:
 def refined_peak(sigma: Callable[[np.ndarray], np.ndarray], f: np.ndarray) -> tuple[float, float]:
     """The largest σ̄ on the grid f (Hz), refined by a bounded scalar search around its
     three highest grid points: (peak, frequency)."""
+    from scipy.optimize import minimize_scalar  # on first use: 0.14 s to import
+
     s = sigma(f)
     best_f, best = float(f[np.argmax(s)]), float(np.max(s))
     for i in np.argsort(s)[-3:]:

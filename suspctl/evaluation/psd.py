@@ -7,8 +7,6 @@ PSD of (1.12). The estimate is Welch's, with Hann segments of a stated length.
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import welch
-
 
 
 def analytic_psd(G: np.ndarray, velocity_psd: float) -> np.ndarray:
@@ -17,5 +15,7 @@ def analytic_psd(G: np.ndarray, velocity_psd: float) -> np.ndarray:
 
 
 def estimated_psd(x: np.ndarray, dt: float, segment: float) -> tuple[np.ndarray, np.ndarray]:
+    from scipy.signal import welch  # on first use: scipy.signal takes 0.4 s to import
+
     nper = min(x.size, int(round(segment / dt)))
     return welch(x, fs=1.0 / dt, nperseg=nper, window="hann", detrend=False)

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.linalg import expm
-from scipy.optimize import minimize_scalar
 
 from suspctl.vehicles.linear_plant import LinearPlant
 
@@ -91,6 +90,8 @@ def _gains(Ad, Bd, M, theta: np.ndarray) -> np.ndarray:
 
 
 def _peak(Ad, Bd, M) -> tuple[float, float]:
+    from scipy.optimize import minimize_scalar  # on first use: 0.14 s to import
+
     theta = np.geomspace(1e-5, np.pi, N_THETA)
     g = _gains(Ad, Bd, M, theta)
     best, best_theta = float(np.max(g)), float(theta[np.argmax(g)])
