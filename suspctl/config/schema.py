@@ -268,6 +268,15 @@ class Experiment(Section):
         point's override is applied where the file has it; its dump when it was not loaded."""
         return self._data if self._data is not None else self.model_dump()
 
+    def run_keys(self) -> list[tuple[str, str | None, str]]:
+        """(input, variant, run key) of every run of a controller: each input on the nominal
+        vehicle (key: the input's name) and on each variant (key: input@variant)."""
+        out = []
+        for r in self.inputs:
+            out.append((r, None, r))
+            out += [(r, v, f"{r}@{v}") for v in self.variants]
+        return out
+
     @model_validator(mode="after")
     def _samples_are_vehicles(self) -> "Experiment":
         mc = self.monte_carlo

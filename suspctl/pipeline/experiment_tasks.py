@@ -21,7 +21,6 @@ from suspctl.config.loader import load_experiment, sweep_points
 from suspctl.errors import ExperimentError
 from suspctl.pipeline.tasks import Task
 from suspctl.stages.evaluate import EvaluationInputs, evaluate
-from suspctl.stages.report import report, run_keys
 from suspctl.stages.robustness import robustness
 from suspctl.stages.simulate import simulate
 from suspctl.stages.study import study
@@ -92,7 +91,7 @@ class ExperimentTasks:
     def runs(self, name: str) -> dict[str, Task]:
         """Run key (input, or input@variant) → task."""
         return {key: self.run(name, road, variant)
-                for road, variant, key in run_keys(self.experiment)}
+                for road, variant, key in self.experiment.run_keys()}
 
     def all_runs(self) -> dict[str, dict[str, Task]]:
         return {name: self.runs(name) for name in self.experiment.controllers}
@@ -155,7 +154,16 @@ class ExperimentTasks:
                     upstream=upstream, file=self.file)
 
     def report(self) -> Task:
-        return Task("report", self.experiment.name, report, ReportFiles,
+        return Task("report", self.experiment.name, _report, ReportFiles,
                     inputs={"experiment": self.experiment, "overrides": self.overrides},
                     upstream={"evaluation": self.evaluation(), "runs": self.all_runs()},
                     file=self.file)
+
+
+def _report(**arguments) -> ReportFiles:
+    """The report stage (:func:`suspctl.stages.report.report`), imported when a report is
+    drawn: its figures' matplotlib and its PDF's reportlab take 0.4 s to import, which a
+    run whose reports are all cached does not need."""
+    from suspctl.stages.report import report
+
+    return report(**arguments)

@@ -39,16 +39,6 @@ def metrics_json(metrics: dict) -> str:
     return json.dumps(metrics, indent=2, sort_keys=True, default=plain) + "\n"
 
 
-def run_keys(experiment) -> list[tuple[str, str | None, str]]:
-    """(input, variant, run key) of every run of a controller: each input on the nominal
-    vehicle (key: the input's name) and on each variant (key: input@variant)."""
-    out = []
-    for r in experiment.inputs:
-        out.append((r, None, r))
-        out += [(r, v, f"{r}@{v}") for v in experiment.variants]
-    return out
-
-
 def _with_commanded(runs: dict[str, Run], meta: dict,
                     not_forces: frozenset[str] = frozenset()) -> tuple[dict, dict]:
     """Each run's signals, plus the commanded forces u* where an actuator stands between
@@ -157,7 +147,7 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
     shown = [c for c in drawn_ones if done.get(c)]
     not_forces = frozenset(c for c, spec in e.controllers.items()
                            if spec.actuator and not spec.actuator[0].takes_force)
-    for road, variant, key in run_keys(e):
+    for road, variant, key in e.run_keys():
         if not shown:
             break
         path = f"figures/response_{key.replace('@', '_at_')}.png"
@@ -193,7 +183,7 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
             files[own] = figures.time_responses(done[c][key].t, alone, labels, alone_meta,
                                                 f"{labels[c] or c}: responses to input '{road}'{on}")
             listed.append((own, f"{labels[c] or c} alone on input '{road}'{on}, on its own scales."))
-    for road, variant, key in run_keys(e):
+    for road, variant, key in e.run_keys():
         drawers = {c: [a for a in e.controllers[c].actuator if isinstance(a, DrawnStates)]
                    for c in shown}
         drawn_states = {c: {n: x for a in drawers[c]
@@ -250,7 +240,7 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
         if name not in meta:
             raise ExperimentError(f"the model has no signal {name!r}; its signals are "
                                   f"{', '.join(meta)}", key=f"report.spectra.{i}")
-        for road, variant, key in run_keys(e):
+        for road, variant, key in e.run_keys():
             if not shown:
                 break
             path = f"figures/spectrum_{name}_{key.replace('@', '_at_')}.png"
