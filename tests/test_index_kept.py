@@ -13,7 +13,7 @@ import pytest
 from quick_figures import quick_figures  # noqa: F401 (fixture)
 from suspctl.cache import Cache
 from suspctl.pipeline import api
-from suspctl.reporting import index
+from suspctl.reporting import index, pdf
 
 
 @pytest.fixture
@@ -25,13 +25,13 @@ def reports(small_file) -> Path:
 def _laid_out(monkeypatch) -> list[int]:
     """Counts the layouts of the index's PDF from here on (each call of render_pdf)."""
     calls: list[int] = []
-    render = index.render_pdf
+    render = pdf.render_pdf
 
     def counted(doc, folder):
         calls.append(1)
         return render(doc, folder)
 
-    monkeypatch.setattr(index, "render_pdf", counted)
+    monkeypatch.setattr(pdf, "render_pdf", counted)
     return calls
 
 

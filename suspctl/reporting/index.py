@@ -19,7 +19,6 @@ from suspctl.reporting.folders import ReportFolder, book_reports, override_text
 from suspctl.reporting.html import render_html
 from suspctl.reporting.measures import common_measures
 from suspctl.reporting.order import in_order
-from suspctl.reporting.pdf import render_pdf
 from suspctl.reporting.suspension_kinds import COLUMNS as KIND_COLUMNS, kinds_rows
 from suspctl.reporting.verdicts import COLOURS, VERDICTS, counts, counts_text, verdict
 
@@ -155,6 +154,8 @@ def write_index(reports: Path, loaded: dict | None = None, cache: Cache | None =
     key = stage_key("index", repr(doc), [])
     kept = cache.get("index", key) if cache is not None else None
     if kept is None:
+        from suspctl.reporting.pdf import render_pdf  # reportlab: only to lay one out
+
         pdf = render_pdf(doc, {})
         if cache is not None:
             try:
