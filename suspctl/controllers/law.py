@@ -42,6 +42,12 @@ class StaticLaw(RuntimeLaw):
         return np.zeros(0)
 
 
+def no_rate(p, t, xi, x, commanded, applied):
+    """The ``derivative`` kernel of a :class:`StaticLaw` (see :mod:`suspctl.kernels`): its
+    state is empty, and so is ξ̇."""
+    return xi
+
+
 def build(law, vehicle):
     """The law of a design (:class:`~suspctl.artifacts.design.Law`) on ``vehicle``."""
     from suspctl.registry import LAWS

@@ -23,7 +23,7 @@ from functools import cached_property
 
 import numpy as np
 
-from suspctl.controllers.law import StaticLaw
+from suspctl.controllers.law import StaticLaw, no_rate
 from suspctl.controllers.nonlinear.force_loop import (ForceLoop, force_error, loop_opening,
                                                       nominal_rate)
 from suspctl.kernels import Kernel, compiled, dot, jitable, vector
@@ -46,10 +46,6 @@ def _output(p, t, xi, x, measured):
     """The valve opening for η."""
     n_u, n = int(p[2]), int(p[3])
     return loop_opening(p[4 + n_u * (n + n_u):], _flow(p, x, measured), measured, p[0])
-
-
-def _no_rate(p, t, xi, x, commanded, applied):
-    return xi
 
 
 @dataclass(frozen=True)
@@ -103,7 +99,7 @@ class BacksteppingHinf(StaticLaw):
                                self.loop.parameters]).astype(float)
 
     def kernel(self) -> Kernel:
-        return Kernel({"output": _output, "derivative": _no_rate}, self._parameters)
+        return Kernel({"output": _output, "derivative": no_rate}, self._parameters)
 
     def flow(self, x: np.ndarray, F: np.ndarray) -> np.ndarray:
         """η (N/s)."""
