@@ -35,21 +35,39 @@ from __future__ import annotations
 
 import numpy as np
 
+from suspctl.kernels import jitable
 
-def delta1(z, k11: float, L11: float, L12: float, M1: float) -> tuple[np.ndarray, np.ndarray]:
-    """(δ1(z1), ∂δ1/∂z1), elementwise; raises ValueError unless 0 < L11 < L12 and
-    1/3 ≤ ρ = (M1 − k11·L11)/(k11·(L12 − L11)) ≤ 2/3 (see the module docstring)."""
+
+def check_delta1(k11: float, L11: float, L12: float, M1: float) -> None:
+    """Raises ValueError unless 0 < L11 < L12 and 1/3 ≤ ρ ≤ 2/3 (see the module
+    docstring)."""
     if not 0 < L11 < L12:
         raise ValueError(f"need 0 < L11 < L12, got L11 = {L11}, L12 = {L12}")
-    w = L12 - L11
-    rho = (M1 - k11 * L11) / (k11 * w)
+    rho = _rho(k11, L11, L12, M1)
     if not 1 / 3 <= rho <= 2 / 3:
         raise ValueError(f"(M1 − k11·L11)/(k11·(L12 − L11)) = {rho:.4g} is outside [1/3, 2/3]: "
                          "no C¹ cubic join with slope in [0, k11]")
-    z = np.asarray(z, dtype=float)
+
+
+def check_delta2(L21: float, L22: float) -> None:
+    """Raises ValueError unless 0 < L21 < L22."""
+    if not 0 < L21 < L22:
+        raise ValueError(f"need 0 < L21 < L22, got L21 = {L21}, L22 = {L22}")
+
+
+@jitable
+def _rho(k11, L11, L12, M1):
+    """ρ = (M1 − k11·L11)/(k11·(L12 − L11))."""
+    return (M1 - k11 * L11) / (k11 * (L12 - L11))
+
+
+@jitable
+def checked_delta1(z, k11, L11, L12, M1):
+    """(δ1(z1), ∂δ1/∂z1) for an array z and parameters :func:`check_delta1` accepts."""
+    w = L12 - L11
     a = np.abs(z)
-    beta = 6 * rho - 3
-    sigma = np.clip((a - L11) / w, 0.0, 1.0)
+    beta = 6 * _rho(k11, L11, L12, M1) - 3
+    sigma = np.minimum(np.maximum((a - L11) / w, 0.0), 1.0)
     arc = k11 * L11 + k11 * w * (sigma + (beta - 1) * sigma**2 / 2 - beta * sigma**3 / 3)
     inner = a <= L11
     value = np.sign(z) * np.where(inner, k11 * a, arc)
@@ -57,13 +75,25 @@ def delta1(z, k11: float, L11: float, L12: float, M1: float) -> tuple[np.ndarray
     return value, slope
 
 
+@jitable
+def checked_delta2(z, k21, k22, L21, L22):
+    """δ2(z2) for an array z and parameters :func:`check_delta2` accepts."""
+    a = np.abs(z)
+    return np.sign(z) * (k21 * np.minimum(a, L21)
+                         + k22 * np.minimum(np.maximum(a - L21, 0.0), L22 - L21))
+
+
+def delta1(z, k11: float, L11: float, L12: float, M1: float) -> tuple[np.ndarray, np.ndarray]:
+    """(δ1(z1), ∂δ1/∂z1), elementwise; raises ValueError unless 0 < L11 < L12 and
+    1/3 ≤ ρ = (M1 − k11·L11)/(k11·(L12 − L11)) ≤ 2/3 (see the module docstring)."""
+    check_delta1(k11, L11, L12, M1)
+    return checked_delta1(np.asarray(z, dtype=float), k11, L11, L12, M1)
+
+
 def delta2(z, k21: float, k22: float, L21: float, L22: float) -> np.ndarray:
     """δ2(z2), elementwise (see the module docstring); needs 0 < L21 < L22."""
-    if not 0 < L21 < L22:
-        raise ValueError(f"need 0 < L21 < L22, got L21 = {L21}, L22 = {L22}")
-    z = np.asarray(z, dtype=float)
-    a = np.abs(z)
-    return np.sign(z) * (k21 * np.minimum(a, L21) + k22 * np.clip(a - L21, 0.0, L22 - L21))
+    check_delta2(L21, L22)
+    return checked_delta2(np.asarray(z, dtype=float), k21, k22, L21, L22)
 
 
 def delta2_bound(k21: float, k22: float, L21: float, L22: float) -> float:
