@@ -28,12 +28,26 @@ Both are static laws (no controller state).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-from suspctl.controllers.law import StaticLaw
-from suspctl.controllers.nonlinear.bench import law_model, suspension_force
+from suspctl.controllers.law import StaticLaw, no_rate
+from suspctl.controllers.nonlinear.bench import bench_suspension, law_model, model_parameters
+from suspctl.kernels import Kernel, compiled, vector
 from suspctl.vehicles.quarter_car_nonlinear import QuarterCarNonlinear
+
+
+# The plain loop's kernel parameters: [kp, kd].
+def _plain_output(p, t, xi, x, measured):
+    """u = −(kp·zs + kd·żs)."""
+    return np.array([-(p[0] * x[0] + p[1] * x[1])])
+
+
+# The cancelling loop's kernel parameters: [ms0, kp, kd, the model (bench.py)].
+def _cancelling_output(p, t, xi, x, measured):
+    """u = −φ − ms0·(kd·x2 + kp·x1) (Remark 4.11)."""
+    return np.array([-bench_suspension(p[3:], x) - p[0] * (p[2] * x[1] + p[1] * x[0])])
 
 
 @dataclass(frozen=True)
@@ -50,9 +64,17 @@ class PlainPd(StaticLaw):
     def from_parameters(cls, parameters: dict, vehicle) -> "PlainPd":
         return cls(parameters["kp"], parameters["kd"])
 
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        return np.array([self.kp, self.kd], dtype=float)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _plain_output, "derivative": no_rate}, self._parameters)
+
     def output(self, t: float, xi: np.ndarray, x: np.ndarray) -> np.ndarray:
         """u = −(kp·zs + kd·żs)."""
-        return np.array([-(self.kp * x[0] + self.kd * x[1])])
+        return compiled(_plain_output)(self._parameters, float(t), vector(xi), vector(x),
+                                       np.zeros(0))
 
 
 @dataclass(frozen=True)
@@ -74,7 +96,16 @@ class CancellingPd(StaticLaw):
         p = parameters
         return cls(law_model(vehicle, p["model_params"]), p["ms0"], p["kp"], p["kd"])
 
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        return np.concatenate([[self.ms0, self.kp, self.kd],
+                               model_parameters(self.model)]).astype(float)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _cancelling_output, "derivative": no_rate},
+                      self._parameters)
+
     def output(self, t: float, xi: np.ndarray, x: np.ndarray) -> np.ndarray:
         """u = −φ − ms0·(kd·x2 + kp·x1) (Remark 4.11)."""
-        u = -suspension_force(self.model, x) - self.ms0 * (self.kd * x[1] + self.kp * x[0])
-        return np.array([u])
+        return compiled(_cancelling_output)(self._parameters, float(t), vector(xi), vector(x),
+                                            np.zeros(0))
