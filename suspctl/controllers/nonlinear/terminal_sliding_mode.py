@@ -66,18 +66,47 @@ Controller state ξ = [un, m].
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from suspctl.controllers.law import RuntimeLaw
-from suspctl.controllers.nonlinear.bench import law_model, suspension_force
+from suspctl.controllers.nonlinear.bench import bench_suspension, law_model, model_parameters
+from suspctl.kernels import Kernel, compiled, jitable, vector
 from suspctl.vehicles.quarter_car_nonlinear import QuarterCarNonlinear
 
+# The kernels' parameters: [ms0, c1, c2, α1, α2, Tf, η, τ0, the model (bench.py)].
+_MODEL = 8
 
+
+@jitable
 def sig(y, alpha):
     """sig(y)^α = sgn(y)·|y|^α (Sect. 4.1.2), elementwise."""
-    y = np.asarray(y, dtype=float)
     return np.sign(y) * np.abs(y) ** alpha
+
+
+@jitable
+def _reaching(p, x):
+    """c2·sig(x2)^α2 + c1·sig(x1)^α1, the part of (4.11) besides ẋ2, at a state x (4,) or
+    along a trajectory (4, N)."""
+    return p[2] * sig(x[1], p[4]) + p[1] * sig(x[0], p[3])
+
+
+@jitable
+def _sliding_estimate(p, x, xi):
+    """ŝ = (x2 + m)/τ0 of (4.32) at a state or along a trajectory."""
+    return (x[1] + xi[1]) / p[7]
+
+
+def _output(p, t, xi, x, measured):
+    """u = −φ − ms0·(c2·sig(x2)^α2 + c1·sig(x1)^α1) + ms0·un, (4.18)–(4.19)."""
+    return np.array([-bench_suspension(p[_MODEL:], x) + p[0] * (xi[0] - _reaching(p, x))])
+
+
+def _derivative(p, t, xi, x, commanded, applied):
+    """[u̇n, ṁ]: u̇n = −Tf·un − η·sgn(ŝ) (4.20)–(4.21), ṁ = reaching − ŝ."""
+    s_hat = _sliding_estimate(p, x, xi)
+    return np.array([-p[5] * xi[0] - p[6] * np.sign(s_hat), _reaching(p, x) - s_hat])
 
 
 @dataclass(frozen=True)
@@ -121,9 +150,17 @@ class TerminalSlidingMode(RuntimeLaw):
         """un(0) = 0 (4.20); the sign estimate's lag at rest, m(0) = 0."""
         return np.zeros(2)
 
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        return np.concatenate([[self.ms0, self.c1, self.c2, self.alpha1, self.alpha2, self.Tf,
+                                self.eta, self.tau0], model_parameters(self.model)]).astype(float)
+
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _output, "derivative": _derivative}, self._parameters)
+
     def reaching(self, x: np.ndarray) -> np.ndarray:
-        """c2·sig(x2)^α2 + c1·sig(x1)^α1, the part of (4.11) besides ẋ2."""
-        return self.c2 * sig(x[1], self.alpha2) + self.c1 * sig(x[0], self.alpha1)
+        """c2·sig(x2)^α2 + c1·sig(x1)^α1, the part of (4.11) besides ẋ2; x (4,) or (4, N)."""
+        return _reaching(self._parameters, np.asarray(x, dtype=float))
 
     def sliding_variable(self, x: np.ndarray, x2_dot: np.ndarray) -> np.ndarray:
         """s of (4.11) from the state and the body acceleration ẋ2 (e.g. the run's z̈s);
@@ -133,16 +170,13 @@ class TerminalSlidingMode(RuntimeLaw):
     def sliding_estimate(self, x: np.ndarray, xi: np.ndarray) -> np.ndarray:
         """ŝ = (h − p)/τ0 = s/(τ0·p + 1), the law's view of s through (4.32); x (4,) or
         (4, N) with xi (2,) or (2, N)."""
-        return (np.asarray(x, dtype=float)[1] + np.asarray(xi, dtype=float)[1]) / self.tau0
+        return _sliding_estimate(self._parameters, np.asarray(x, dtype=float),
+                                 np.asarray(xi, dtype=float))
 
     def output(self, t: float, xi: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """u = −φ − ms0·(c2·sig(x2)^α2 + c1·sig(x1)^α1) + ms0·un, (4.18)–(4.19)."""
-        u = -suspension_force(self.model, x) + self.ms0 * (xi[0] - self.reaching(x))
-        return np.array([u])
+        return compiled(_output)(self._parameters, float(t), vector(xi), vector(x), np.zeros(0))
 
     def derivative(self, t: float, xi: np.ndarray, x: np.ndarray, commanded: np.ndarray,
                    applied: np.ndarray) -> np.ndarray:
-        """[u̇n, ṁ]: u̇n = −Tf·un − η·sgn(ŝ) (4.20)–(4.21), ṁ = reaching − ŝ."""
-        s_hat = self.sliding_estimate(x, xi)
-        return np.array([-self.Tf * xi[0] - self.eta * np.sign(s_hat),
-                         self.reaching(x) - s_hat])
+        return compiled(_derivative)(self._parameters, float(t), vector(xi), vector(x),
+                                     vector(commanded), vector(applied))
