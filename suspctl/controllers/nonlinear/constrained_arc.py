@@ -51,16 +51,61 @@ Controller state ξ = [ρ], the estimate m̂s = clip(ρ, ms min, ms max).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Literal
 
 import numpy as np
 
 from suspctl.controllers.law import RuntimeLaw
-from suspctl.controllers.nonlinear.bench import law_model, suspension_force
-from suspctl.controllers.nonlinear.projection import Projection
-from suspctl.controllers.nonlinear.reference import QuarticReference
-from suspctl.controllers.nonlinear.saturating_robust import delta1, delta2
+from suspctl.controllers.nonlinear.bench import bench_suspension, law_model, model_parameters
+from suspctl.controllers.nonlinear.projection import Projection, estimate, rate
+from suspctl.controllers.nonlinear.reference import QuarticReference, quartic
+from suspctl.controllers.nonlinear.saturating_robust import (check_delta1, check_delta2,
+                                                             checked_delta1, checked_delta2)
+from suspctl.kernels import Kernel, compiled, jitable, vector
 from suspctl.vehicles.quarter_car_nonlinear import QuarterCarNonlinear
+
+# The kernels' parameters: [rm, 1 for the linear δ1, δ2 (else 0), k11, L11, L12, M1, k21, k22,
+# L21, L22, ms min, ms max, κ, x0, v0, Tr, the model (bench.py)]. The kernels' values are
+# arrays of one entry (δ1, δ2 and the projection are elementwise).
+_MODEL = 16
+
+
+@jitable
+def _delta1(p, z1):
+    """(δ1, ∂δ1/∂z1) of (5.32): Fig. 5.8's saturating δ1, or k11·z1 (the standard ARC)."""
+    if p[1]:
+        return p[2] * z1, np.full(1, p[2])
+    return checked_delta1(z1, p[2], p[3], p[4], p[5])
+
+
+@jitable
+def _delta2(p, z2):
+    """δ2 of (5.36): Fig. 5.9's saturating δ2, or k21·z2 (the standard ARC)."""
+    if p[1]:
+        return p[6] * z2
+    return checked_delta2(z2, p[6], p[7], p[8], p[9])
+
+
+@jitable
+def _terms(p, t, xi, x):
+    """(u, τ) of (5.34)–(5.37), τ with the stabilising sign, and z1, z2 of (5.29), (5.31)."""
+    yd, yd_dot, yd_ddot = quartic(p[13:14], p[14:15], p[15], t)
+    z1 = x[0:1] - yd
+    d1, slope = _delta1(p, z1)
+    z2 = x[1:2] - (yd_dot - d1)
+    a = yd_ddot - slope * (z2 - d1)
+    u = -bench_suspension(p[_MODEL:], x) + estimate(xi, p[10:11], p[11:12]) * a \
+        - _delta2(p, z2)
+    return u, -a * z2, z1, z2
+
+
+def _output(p, t, xi, x, measured):
+    return _terms(p, t, xi, x)[0]
+
+
+def _derivative(p, t, xi, x, commanded, applied):
+    return rate(xi, p[0] * _terms(p, t, xi, x)[1], p[10:11], p[11:12], p[12])
 
 
 def bench_reference(x0: np.ndarray, settling_time: float) -> QuarticReference:
@@ -105,6 +150,12 @@ class ConstrainedArc(RuntimeLaw):
 
     n_states = 1
 
+    def __post_init__(self):
+        """Raises ValueError for saturating terms :mod:`.saturating_robust` cannot build."""
+        if self.robust == "saturating":
+            check_delta1(self.k11, self.L11, self.L12, self.M1)
+            check_delta2(self.L21, self.L22)
+
     @classmethod
     def from_parameters(cls, parameters: dict, vehicle) -> "ConstrainedArc":
         p = parameters
@@ -119,41 +170,33 @@ class ConstrainedArc(RuntimeLaw):
         """The tracking errors z1 (5.29), z2 (5.31) and the mass estimate m̂s."""
         z1, z2 = np.empty(t.size), np.empty(t.size)
         for k in range(t.size):
-            yd, yd_dot, _ = (float(r[0]) for r in self.reference(t[k]))
-            z1[k] = x[0, k] - yd
-            z2[k] = x[1, k] - (yd_dot - self._delta1(z1[k])[0])
+            _, _, e1, e2 = self.terms(t[k], xi[:, k], x[:, k])
+            z1[k], z2[k] = e1[0], e2[0]
         return {"z1": ("tracking error z1 (m)", z1), "z2": ("z2 = żs − α1 (m/s)", z2),
                 "mass_estimate": ("estimate m̂s (kg)", self.projection.estimate(xi[:1])[0])}
 
     def initial_state(self) -> np.ndarray:
         return np.array([self.initial_estimate], dtype=float)
 
-    def _delta1(self, z1: float) -> tuple[float, float]:
-        """(δ1, ∂δ1/∂z1)."""
-        if self.robust == "linear":
-            return self.k11 * z1, self.k11
-        d1, slope = delta1(z1, self.k11, self.L11, self.L12, self.M1)
-        return float(d1), float(slope)
+    @cached_property
+    def _parameters(self) -> np.ndarray:
+        return np.concatenate([
+            [self.rate, 1.0 if self.robust == "linear" else 0.0, self.k11, self.L11, self.L12,
+             self.M1, self.k21, self.k22, self.L21, self.L22], self.projection.parameters,
+            self.reference.parameters, model_parameters(self.model)]).astype(float)
 
-    def _delta2(self, z2: float) -> float:
-        if self.robust == "linear":
-            return self.k21 * z2
-        return float(delta2(z2, self.k21, self.k22, self.L21, self.L22))
+    def kernel(self) -> Kernel:
+        return Kernel({"output": _output, "derivative": _derivative}, self._parameters)
 
-    def terms(self, t: float, xi: np.ndarray, x: np.ndarray) -> tuple[float, float]:
-        """(u, τ) of (5.34)–(5.37), τ with the stabilising sign."""
-        yd, yd_dot, yd_ddot = (float(r[0]) for r in self.reference(t))
-        z1 = x[0] - yd
-        d1, slope = self._delta1(z1)
-        z2 = x[1] - (yd_dot - d1)
-        a = yd_ddot - slope * (z2 - d1)
-        m_hat = float(self.projection.estimate(xi)[0])
-        u = -float(suspension_force(self.model, x)) + m_hat * a - self._delta2(z2)
-        return u, -a * z2
+    def terms(self, t: float, xi: np.ndarray, x: np.ndarray):
+        """(u, τ) of (5.34)–(5.37), τ with the stabilising sign, and z1, z2 of (5.29),
+        (5.31), each an array of one entry."""
+        return compiled(_terms)(self._parameters, float(t), vector(xi), vector(x))
 
     def output(self, t: float, xi: np.ndarray, x: np.ndarray) -> np.ndarray:
-        return np.array([self.terms(t, xi, x)[0]])
+        return compiled(_output)(self._parameters, float(t), vector(xi), vector(x), np.zeros(0))
 
     def derivative(self, t: float, xi: np.ndarray, x: np.ndarray, commanded: np.ndarray,
                    applied: np.ndarray) -> np.ndarray:
-        return self.projection.rate(xi, np.array([self.rate * self.terms(t, xi, x)[1]]))
+        return compiled(_derivative)(self._parameters, float(t), vector(xi), vector(x),
+                                     vector(commanded), vector(applied))
