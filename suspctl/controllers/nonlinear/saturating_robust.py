@@ -63,16 +63,16 @@ def _rho(k11, L11, L12, M1):
 
 @jitable
 def checked_delta1(z, k11, L11, L12, M1):
-    """(δ1(z1), ∂δ1/∂z1) for an array z and parameters :func:`check_delta1` accepts."""
+    """(δ1(z1), ∂δ1/∂z1) for an array z and parameters :func:`check_delta1` accepts: the
+    line, arc and plateau as one expression, σ = 0 on the line (so the arc's terms vanish
+    there exactly, and the slope is k11)."""
     w = L12 - L11
     a = np.abs(z)
     beta = 6 * _rho(k11, L11, L12, M1) - 3
     sigma = np.minimum(np.maximum((a - L11) / w, 0.0), 1.0)
-    arc = k11 * L11 + k11 * w * (sigma + (beta - 1) * sigma**2 / 2 - beta * sigma**3 / 3)
-    inner = a <= L11
-    value = np.sign(z) * np.where(inner, k11 * a, arc)
-    slope = np.where(inner, k11, k11 * (1 - sigma) * (1 + beta * sigma))
-    return value, slope
+    value = np.sign(z) * (k11 * np.minimum(a, L11)
+                          + k11 * w * (sigma + (beta - 1) * sigma**2 / 2 - beta * sigma**3 / 3))
+    return value, k11 * (1 - sigma) * (1 + beta * sigma)
 
 
 @jitable
