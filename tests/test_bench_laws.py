@@ -17,7 +17,7 @@ from suspctl.controllers.nonlinear.constrained_arc import ConstrainedArc, bench_
 from suspctl.controllers.nonlinear.pd_bench import CancellingPd, PlainPd
 from suspctl.controllers.nonlinear.projection import Projection
 from suspctl.controllers.nonlinear.saturating_robust import delta1, delta2, delta2_bound
-from suspctl.controllers.nonlinear.bench import suspension_force
+from suspctl.controllers.nonlinear.bench import bench_suspension, model_parameters
 from suspctl.controllers.nonlinear.terminal_sliding_mode import TerminalSlidingMode, sig
 from suspctl.roads.profile import time_grid
 from suspctl.roads.raised_cosine import RaisedCosineSpec
@@ -177,7 +177,7 @@ def test_tsm_force_is_4_18_4_19():
     reach = 5 * -(0.02 ** (9 / 16)) + 6 * 0.01 ** (9 / 23)
     u = law.output(0.0, np.array([un, 0.0]), STATE)
     assert u[0] == pytest.approx(-PHI - 2.2 * reach + 2.2 * un)
-    assert suspension_force(BENCH, STATE) == pytest.approx(PHI)
+    assert bench_suspension(model_parameters(BENCH), STATE) == pytest.approx(PHI)
 
 
 # -- the PD baselines -----------------------------------------------------------------------
@@ -285,7 +285,7 @@ def test_arc_outside_the_linear_region_uses_the_saturating_terms():
     x = np.array([0.03, 0.5, 0.0, 0.0])
     d1, s1 = delta1(0.03, K11, L11, L12, M1)
     z2 = 0.5 + d1
-    expected = -suspension_force(BENCH, x) + 2.0 * (-s1 * (z2 - d1)) \
+    expected = -bench_suspension(model_parameters(BENCH), x) + 2.0 * (-s1 * (z2 - d1)) \
         - delta2(z2, K21, K22, L21, L22)
     assert arc().output(0.0, np.array([2.0]), x)[0] == pytest.approx(float(expected))
     assert arc("linear").output(0.0, np.array([2.0]), x)[0] != pytest.approx(float(expected))

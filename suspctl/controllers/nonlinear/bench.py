@@ -29,12 +29,6 @@ def model_parameters(model: QuarterCarNonlinear) -> np.ndarray:
     return np.array([model.ks1, model.kn1, model.be, model.bc], dtype=float)
 
 
-def suspension_force(model: QuarterCarNonlinear, x: np.ndarray) -> np.ndarray:
-    """φ = −Fd − Fs of (4.5) (ψ of (5.26)) with ``model``'s ks1, kn1, be, bc, for a state
-    x = [zs, żs, zu, żu] (4,) or a trajectory (4, N)."""
-    return bench_suspension(model_parameters(model), np.asarray(x, dtype=float))
-
-
 def law_model(vehicle, model_params: dict[str, float]) -> QuarterCarNonlinear:
     """The bench a law compensates: the vehicle with ``model_params`` in place of its own."""
     if not isinstance(vehicle, QuarterCarNonlinear):
