@@ -1,7 +1,9 @@
 """Fixtures for tests about the pipeline's mechanics (faults, bad input, caching), not its
 figures: every figure is a one-pixel PNG, which makes each run several times quicker.
 ``quick_figures`` for every test of the module that imports it, ``one_pixel_figures``
-for the tests that ask for it."""
+for the tests that ask for it, ``one_pixel_workers`` for the workers of an executor (a
+process pool's or dask's) that compute a folder's reports, which a patch of this process
+does not reach."""
 
 from __future__ import annotations
 
@@ -43,3 +45,19 @@ def quick_figures():
 def one_pixel_figures():
     with _one_pixel():
         yield
+
+
+def compute_part_in_one_pixel(*args, **kwargs):
+    """:func:`suspctl.pipeline.executor.compute_part` drawing one-pixel figures: what the
+    workers run under ``one_pixel_workers`` (they import this module by name)."""
+    from suspctl.pipeline.executor import compute_part
+
+    with _one_pixel():
+        return compute_part(*args, **kwargs)
+
+
+@pytest.fixture
+def one_pixel_workers(monkeypatch):
+    from suspctl.pipeline import folder
+
+    monkeypatch.setattr(folder, "compute_part", compute_part_in_one_pixel)

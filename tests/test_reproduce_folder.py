@@ -1,16 +1,19 @@
 """A folder of experiments through an executor: reproduce-all with a process pool writes
 the metrics and the cache entries that running the experiments one by one writes, and an
-experiment that fails ends alone."""
+experiment that fails ends alone. No test reads a figure: each is drawn as one pixel, here
+and by the workers (quick_figures.py)."""
 
 from __future__ import annotations
 
 import re
 from pathlib import Path
 
+import pytest
 import yaml
 from typer.testing import CliRunner
 
 from conftest import REPO
+from quick_figures import one_pixel_workers, quick_figures  # noqa: F401 (fixtures)
 from shortened import shortened
 from suspctl.cache import Cache
 from suspctl.cli import app
@@ -21,6 +24,7 @@ ROADS = ("bump", "iso_c")
 """The inputs each experiment keeps (those it has): one transient, one random road; each
 more input adds its figures to every report and nothing to what the executors do."""
 DATE = re.compile(r'"date": "[^"]*"')
+pytestmark = pytest.mark.usefixtures("one_pixel_workers")
 
 
 def _folder(path: Path, names=FOLDER) -> Path:
