@@ -3,7 +3,8 @@ figures: every figure is a one-pixel PNG, which makes each run several times qui
 ``quick_figures`` for every test of the module that imports it, ``one_pixel_figures``
 for the tests that ask for it, ``one_pixel_workers`` for the workers of an executor (a
 process pool's or dask's) that compute a folder's reports, which a patch of this process
-does not reach."""
+does not reach, and ``python -m quick_figures ARGS`` for the command line in a process of
+its own."""
 
 from __future__ import annotations
 
@@ -61,3 +62,10 @@ def one_pixel_workers(monkeypatch):
     from suspctl.pipeline import folder
 
     monkeypatch.setattr(folder, "compute_part", compute_part_in_one_pixel)
+
+
+if __name__ == "__main__":
+    from suspctl.cli import app
+
+    with _one_pixel():
+        app(prog_name="suspctl")

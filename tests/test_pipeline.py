@@ -343,11 +343,16 @@ def test_two_runs_sharing_one_cache_at_the_same_time_both_succeed(small_file, tm
     import subprocess
     import sys
 
-    cmd = [sys.executable, "-m", "suspctl.cli", "run", str(small_file), "--quiet"]
-    procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    import os
+
+    # the command line drawing one-pixel figures (quick_figures.py): no figure is read here
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(Path(__file__).parent), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    cmd = [sys.executable, "-m", "quick_figures", "run", str(small_file), "--quiet"]
+    procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
              for _ in range(2)]
     outs = [p.communicate(timeout=300) for p in procs]
     assert [p.returncode for p in procs] == [0, 0], outs
     assert json.loads(Path("reports/small/metrics.json").read_text())["experiment"] == "small"
-    again = subprocess.run(cmd[:-1], capture_output=True, text=True, timeout=300)
+    again = subprocess.run(cmd[:-1], capture_output=True, text=True, timeout=300, env=env)
     assert _stages(again.stderr) == {"report small": "cached"}
