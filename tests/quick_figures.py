@@ -26,13 +26,19 @@ def one_pixel_png() -> bytes:
 
 @contextmanager
 def _one_pixel():
-    from suspctl.reporting import figures
+    from suspctl.reporting import figures, sweep_figures
 
     png = one_pixel_png()
+
+    def saved(fig) -> bytes:  # the sweep's and Monte Carlo figures: laid out, not drawn
+        figures.plt.close(fig)
+        return png
+
     with pytest.MonkeyPatch.context() as patch:
         for name in ("time_responses", "states", "frequency_responses", "psds",
                      "weighted_psds", "differences", "metric_plot"):
             patch.setattr(figures, name, lambda *args, **kwargs: png)
+        patch.setattr(sweep_figures, "_png", saved)
         yield
 
 
