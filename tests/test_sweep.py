@@ -52,11 +52,13 @@ def _notified():
 
 def test_every_executor_gives_the_same_metrics_and_cache_entries(write_experiment, study_data,
                                                                  tmp_path):
+    """Two processes write the pool's parts side by side; dask's parts go through its
+    scheduler to one worker of its own (a second adds only what the pool's second does)."""
     path = write_experiment(study_data)
     results = {}
-    for kind in ("serial", "processes", "dask"):
+    for kind, jobs in (("serial", None), ("processes", 2), ("dask", 1)):
         cache = tmp_path / f"cache_{kind}"
-        ev = api.evaluate(path, cache_dir=cache, executor=Executor(kind, jobs=2))
+        ev = api.evaluate(path, cache_dir=cache, executor=Executor(kind, jobs=jobs))
         results[kind] = (metrics_json(ev.study.metrics()),
                          ev.study.tables, _entries(cache))
     assert results["serial"][0] == results["processes"][0] == results["dask"][0]
