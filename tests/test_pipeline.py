@@ -316,6 +316,7 @@ def test_text_from_experiment_files_is_escaped(write_experiment, small_data):
     assert "K &amp; &lt;b&gt;" in html
 
 
+@pytest.mark.usefixtures("one_pixel_figures")
 def test_ch1_passive_runs_end_to_end():
     import yaml
 
