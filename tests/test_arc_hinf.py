@@ -62,13 +62,15 @@ def hamiltonian_certifies(Acl: np.ndarray, G: np.ndarray, C: np.ndarray, gamma: 
 
 
 @pytest.fixture(scope="module")
-def regularised():
-    return synthesize(VEHICLE, LIMITS, spec("virtual_force"))
+def regularised(shared_cache):
+    """ch7_2_bump's design, once a session (the shortened bump below and the command line
+    tests design it too)."""
+    return cached_design(BUMP, "virtual_force", shared_cache)
 
 
 @pytest.fixture(scope="module")
-def printed():
-    return synthesize(VEHICLE, LIMITS, spec("virtual_force_printed"))
+def printed(shared_cache):
+    return cached_design(BUMP, "virtual_force_printed", shared_cache)
 
 
 def hand_built(seed: int):
