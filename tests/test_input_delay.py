@@ -147,7 +147,8 @@ def test_a_larger_delay_gives_no_smaller_gamma(finite, plant):
     assert larger >= finite.lmi.optimum_gamma * (1 - 1e-3)
 
 
-def test_printed_constraints_bind_nothing_in_the_finite_frequency_theorem(finite, plant):
+def test_printed_constraints_bind_nothing_in_the_finite_frequency_theorem(finite, entire,
+                                                                          plant):
     """The literal (6.32)–(6.34), P̄2 a variable beside P̄ in (6.32), give the γ of the
     solve without P̄2; in the entire-frequency version ρ does bind."""
     spec = InputDelayHinfSpec(type="input_delay_hinf", **POINT)
@@ -166,7 +167,7 @@ def test_printed_constraints_bind_nothing_in_the_finite_frequency_theorem(finite
     assert outcome.status == "optimal"
     assert np.sqrt(outcome.objective) == pytest.approx(finite.gamma, rel=1e-3)
     loose = _design(plant, frequency="entire", beta2=[30.0], rho=10.0)
-    assert loose.gamma > 1.5 * _design(plant, frequency="entire", beta2=[30.0]).gamma
+    assert loose.gamma > 1.5 * entire.gamma
 
 
 def test_the_dissipation_inequality_costs_gamma_and_makes_the_constraints_bind(finite, plant):
