@@ -34,6 +34,7 @@ def _stages(stderr: str) -> dict[str, str]:
     return out
 
 
+@pytest.mark.usefixtures("one_pixel_figures")  # drawn for real, and compared, below
 def test_run_writes_the_four_outputs_and_second_run_computes_nothing(small_file):
     first = _run("run", str(small_file))
     assert first.exit_code == 0, first.stderr
