@@ -7,8 +7,9 @@ solve therefore has phases: (1) minimise γ²; (2) with γ² relaxed by a relati
 (1e-4 first: γ moves by 5e-5 relative), maximise the common margin t of M ⪯ −t·I, which
 centres the solution strictly inside every inequality. When that centring fails (the
 solver reports a margin t ≤ 0 although phase 1 found a point on the boundary: Clarabel
-does on the thin feasible sets of the finite-frequency and delay designs), the larger
-backoffs of BACKOFFS are tried until one gives a strictly feasible centre x₁, and then
+does on the thin feasible sets of the finite-frequency and delay designs), the least larger
+backoff of BACKOFFS that gives a strictly feasible centre x₁ is sought (the small ones in
+turn, the large ones by bisection: see IN_TURN), and then
 (3) the least γ is sought on the segment from phase 1's optimum x₀ to x₁. Every block is
 affine in the variables, so on x(λ) = (1 − λ)x₀ + λx₁ each block is the same combination
 of its values at the ends, γ² is affine in λ and the largest eigenvalue over the blocks is
@@ -51,6 +52,14 @@ optimum. The large ones (0.1 to 2.8, ×1.25 apart) serve optima at infinity (the
 finite-frequency output feedback of Sect. 3.2, whose variables grow without bound towards
 the infimum): phase 1 then stops inaccurate, below what any strictly feasible point
 attains, and γ is what the point phase (3) finds certifies."""
+IN_TURN = 4
+"""The first backoffs of BACKOFFS, tried one after the other (a design that needs one
+needs one of the first few); the least of the rest that centres is found by bisection.
+The largest common margin t is nondecreasing in the backoff (a larger bound on γ² only
+enlarges the feasible set), so bisection finds the backoff a scan in order finds, in
+about log2 of the solves: Sect. 3.2's Σ1 centres at 0.596, the 13th backoff, after 8
+solves of about 0.9 s instead of 13. A backoff whose solve fails (a solver error) counts
+as one that does not centre."""
 BISECTION_RTOL = 1e-3
 """Phase (3) locates λ to this relative width (γ² to a thousandth of its distance from
 the optimum)."""
@@ -98,8 +107,8 @@ class LmiProgram:
 
     def solve(self, objective: cp.Variable, solver: str = "CLARABEL",
               backoffs: tuple[float, ...] = BACKOFFS) -> Outcome:
-        """Minimise ``objective`` (a scalar variable, γ²), then centre (see module doc),
-        with the backoffs in turn until the centring finds a strictly feasible point."""
+        """Minimise ``objective`` (a scalar variable, γ²), then centre (see module doc) at
+        the least of ``backoffs`` that gives a strictly feasible point."""
         start = time.perf_counter()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)  # cvxpy's "may be inaccurate"
@@ -118,18 +127,15 @@ class LmiProgram:
                                    str(first.status))
                 best = float(objective.value)
                 optimum = self._values()
-                for backoff in backoffs:
-                    second, t = self._centre(objective, best, backoff, solver)
-                    if second.status in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) and t.value > 0:
-                        break
             except cp.error.SolverError as e:
                 return Outcome("solver_failed", None, solver, time.perf_counter() - start,
                                str(e))
-        if second.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) or t.value <= 0:
+            status, backoff = self._least_backoff(objective, best, backoffs, solver)
+        if backoff is None:
             return Outcome("solver_failed", None, solver, time.perf_counter() - start,
                            f"no strictly feasible point within {backoffs[-1]:g} of the optimum "
-                           f"({second.status})")
-        notes = ["inaccurate"] if cp.OPTIMAL_INACCURATE in (first.status, second.status) else []
+                           f"({status})")
+        notes = ["inaccurate"] if cp.OPTIMAL_INACCURATE in (first.status, status) else []
         if backoff != backoffs[0]:
             margin = self._approach(optimum)
             notes.append(f"γ² {float(objective.value) / best - 1:.2g} above the optimum at a "
@@ -179,6 +185,39 @@ class LmiProgram:
         for v in variables:
             v.value = (1 - hi) * optimum[v.id] + hi * centre[v.id]
         return -max(self.margins().values())
+
+    def _least_backoff(self, objective, best: float, backoffs: tuple[float, ...],
+                       solver: str) -> tuple[str, float | None]:
+        """The least of ``backoffs`` whose centring gives a strictly feasible point (status
+        optimal, margin t > 0), sought as IN_TURN says, the variables left at that centre:
+        (the solver's status there, the backoff), or (the last status, None) if none does."""
+        def centred(i: int) -> tuple[str, bool]:
+            try:
+                problem, t = self._centre(objective, best, backoffs[i], solver)
+            except cp.error.SolverError:
+                return cp.SOLVER_ERROR, False
+            return problem.status, (problem.status in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE)
+                                    and t.value > 0)
+
+        first = min(IN_TURN, len(backoffs))
+        for i in range(first):
+            status, ok = centred(i)
+            if ok:
+                return status, backoffs[i]
+        lo, hi, found = first - 1, len(backoffs), None
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            status, ok = centred(mid)
+            if ok:
+                hi, found = mid, (status, self._values())
+            else:
+                lo = mid
+        if found is None:
+            return status, None
+        status, values = found
+        for v in self._variables():
+            v.value = values[v.id]
+        return status, backoffs[hi]
 
     def _centre(self, objective, best: float, backoff: float, solver: str):
         """Maximise the common margin t with γ² ≤ best·(1 + backoff). The problem, its
