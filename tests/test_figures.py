@@ -29,8 +29,11 @@ def drawn(monkeypatch):
     """The matplotlib figure each call draws, kept open for inspection."""
     kept = []
 
-    def keep(fig):
+    def keep(fig, laid_out=False):
         fig.canvas.draw()
+        if laid_out and figures.fits(fig):  # saved uncropped
+            _inside(fig)
+        fig.uncropped = laid_out and figures.fits(fig)
         kept.append(fig)
         return b""
 
@@ -40,6 +43,16 @@ def drawn(monkeypatch):
 
     for fig in kept:
         plt.close(fig)
+
+
+def _inside(fig):
+    """A figure saved uncropped draws nothing beyond its edges (a pixel's tolerance)."""
+    drawn = fig.get_tightbbox(fig.canvas.get_renderer())
+    size = fig.get_size_inches()
+    slack = 1 / fig.dpi
+    assert drawn.x0 >= -slack and drawn.y0 >= -slack, "something drawn beyond the figure"
+    assert drawn.x1 <= size[0] + slack and drawn.y1 <= size[1] + slack, \
+        "something drawn beyond the figure"
 
 
 def _legends(fig):
@@ -74,6 +87,33 @@ def test_time_responses(drawn):
     assert any("off scale" in t.get_text() for t in acc.texts)
     (legend,) = fig.legends
     assert len(legend.get_texts()) == N_CONTROLLERS  # one entry a controller
+
+
+def test_a_legend_below_too_wide_for_its_columns_takes_fewer(drawn):
+    """Labels as long as Sect. 5.2's: three columns would reach beyond the figure."""
+    names = ["S1: passive", "S2: standard ARC, ideal actuator",
+             "S2: standard ARC, saturated at 4 N", "S3: constrained ARC, saturated at 4 N"]
+    runs = {c: _response(i) for i, c in enumerate(names)}
+    figures.time_responses(T, runs, {c: c for c in names}, META, "Responses")
+    (fig,) = drawn  # drawn within the figure: checked by the fixture
+    (legend,) = fig.legends
+    assert legend._ncols < 3 and fig.get_size_inches()[0] == pytest.approx(7)
+    long = {c: c * 6 for c in names}  # a label wider than the figure widens it
+    figures.time_responses(T, runs, long, META, "Responses")
+    assert drawn[1].get_size_inches()[0] > 7 and drawn[1].uncropped
+
+
+def test_a_title_wider_than_the_figure_is_cropped_to(drawn):
+    """Columns of more than MAX_PER_PANEL controllers, each titled with its controllers'
+    names, wider than its axes: tight_layout ignores a title's width, the cropping
+    does not."""
+    runs = {c: _response(i) for i, c in enumerate(CONTROLLERS)}
+    figures.time_responses(T, runs, {c: f"{c}: a long name" * 2 for c in CONTROLLERS}, META,
+                           "Responses")
+    assert not figures.fits(drawn[0]) and not drawn[0].uncropped
+    figures.time_responses(T, {c: runs[c] for c in CONTROLLERS[:3]}, LABELS, META,
+                           "Responses")
+    assert figures.fits(drawn[1]) and drawn[1].uncropped
 
 
 def test_many_signal_groups_go_in_two_columns_of_panels(drawn):

@@ -74,11 +74,31 @@ _STYLE = {"figure.dpi": 110, "font.size": 9, "axes.grid": True, "grid.alpha": 0.
           "lines.linewidth": 1.2, "legend.fontsize": 8, "svg.hashsalt": "suspctl"}
 
 
-def _png(fig) -> bytes:
+def _png(fig, laid_out: bool = False) -> bytes:
+    """The figure's PNG, cropped to what it draws (``bbox_inches="tight"``), or, when
+    tight_layout has fitted it (``laid_out``, legends included: :func:`_legend_below`)
+    and its titles fit too (:func:`fits`), as it stands, which saves the cropping's two
+    layout passes over every axes (a report's figures: 14–35 % of their time)."""
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", metadata={"Software": None}, bbox_inches="tight")
+    crop = not (laid_out and fits(fig))
+    if not crop:  # tight_layout leaves a placeholder engine, for which savefig lays out again
+        fig.set_layout_engine(None)
+    fig.savefig(buf, format="png", metadata={"Software": None},
+                bbox_inches="tight" if crop else None)
     plt.close(fig)
     return buf.getvalue()
+
+
+def fits(fig) -> bool:
+    """Whether every title (the axes' and the figure's texts, the suptitle among them)
+    lies within the figure: tight_layout fits a title by its height only."""
+    renderer = fig.canvas.get_renderer()
+    for text in [ax.title for ax in fig.axes] + list(fig.texts):
+        if text.get_visible() and text.get_text():
+            box = text.get_window_extent(renderer)
+            if box.x0 < 0 or box.x1 > fig.bbox.width or box.y1 > fig.bbox.height:
+                return False
+    return True
 
 
 def _panels(meta: dict[str, Signal]) -> list[list[str]]:
@@ -172,14 +192,36 @@ def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return t[kept], y[kept]
 
 
+LEGEND_GAP = 0.1
+"""The space (inches) under a legend below the axes, the margin the cropping of
+:func:`_png` leaves."""
+
+
 def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
-    """The legend under the figure, outside every axes, in up to ``columns`` columns."""
+    """The legend under the figure's axes, outside every one, in up to ``columns``
+    columns, fewer where their labels would be wider than the figure (which widens
+    only for a single label wider than itself); the figure grows by the legend's height
+    and tight_layout fits the axes above it, so the figure needs no cropping."""
+    fig = ax.figure
     if handles is None:
         handles, labels = ax.get_legend_handles_labels()
-    if handles:
-        ax.figure.tight_layout()
-        ax.figure.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0),
-                         ncol=min(columns, len(handles)), frameon=False)
+    if not handles:
+        fig.tight_layout()
+        return
+    renderer = fig.canvas.get_renderer()
+    width, height = fig.get_size_inches()
+    for ncol in range(min(columns, len(handles)), 0, -1):
+        legend = fig.legend(handles, labels, loc="lower center", ncol=ncol, frameon=False,
+                            borderaxespad=0)
+        box = legend.get_window_extent(renderer)
+        if box.width / fig.dpi <= width - 2 * LEGEND_GAP or ncol == 1:
+            break
+        legend.remove()
+    width = max(width, box.width / fig.dpi + 2 * LEGEND_GAP)
+    below = box.height / fig.dpi + LEGEND_GAP
+    fig.set_size_inches(width, height + below)
+    legend.set_bbox_to_anchor((0.5, LEGEND_GAP / (height + below)), fig.transFigure)
+    fig.tight_layout(rect=(0, below / (height + below), 1, 1))
 
 
 def _group(run: dict[str, np.ndarray], names: list[str], meta: dict[str, Signal],
@@ -295,7 +337,7 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
             _title(fig, columns, split, title)
         _align(fig, columns, split)
         _legend_below(columns[0][-1], list(handles.values()), [labels[c] for c in handles])
-        return _png(fig)
+        return _png(fig, laid_out=True)
 
 
 def _corner_legend(ax, names: list[str]) -> None:
@@ -368,7 +410,7 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
         _align(fig, columns, split)
         _legend_below(columns[0][-1], list(handles.values()),
                       [f"{labels[c]} − {labels[ref]}" for c, ref in handles], columns=1)
-        return _png(fig)
+        return _png(fig, laid_out=True)
 
 
 def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict[str, str],
@@ -387,7 +429,7 @@ def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict
         _title(fig, columns, split, title)
         _align(fig, columns, split)
         _legend_below(columns[0][-1], *columns[0][0].get_legend_handles_labels())
-        return _png(fig)
+        return _png(fig, laid_out=True)
 
 
 def unit_ratio(output_unit: str, input_unit: str) -> str:
@@ -449,7 +491,7 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
         for a in grid[-1]:
             a.set_xlabel("frequency (Hz)")
         fig.tight_layout()
-        return _png(fig)
+        return _png(fig, laid_out=True)
 
 
 def psds(curves: dict, labels: dict[str, str], road: str, output_label: str,
@@ -479,7 +521,7 @@ def psds(curves: dict, labels: dict[str, str], road: str, output_label: str,
         axes[0, 0].set_title(f"PSD of {output_label} on input '{road}'")
         axes[-1, 0].set_xlabel("frequency (Hz)")
         fig.tight_layout()
-        return _png(fig)
+        return _png(fig, laid_out=True)
 
 
 def weighted_psds(curves: dict, labels: dict[str, str], road: str, output_label: str) -> bytes:
@@ -510,7 +552,7 @@ def weighted_psds(curves: dict, labels: dict[str, str], road: str, output_label:
         wk.set_xlim(0.1, 50)
         wk.set_xlabel("frequency (Hz)")
         fig.tight_layout()
-        return _png(fig)
+        return _png(fig, laid_out=True)
 
 
 def amplitude_spectra(t: np.ndarray, runs: dict[str, np.ndarray], labels: dict[str, str],
@@ -539,7 +581,7 @@ def amplitude_spectra(t: np.ndarray, runs: dict[str, np.ndarray], labels: dict[s
             ax.text(0.01, 0.02, "zero: " + ", ".join(zero), transform=ax.transAxes,
                     fontsize=7, va="bottom")
         _legend_below(ax)
-        return _png(fig)
+        return _png(fig, laid_out=True)
 
 
 def metric_plot(plot: ResolvedPlot) -> bytes:
