@@ -112,11 +112,20 @@ def test_search_records_gamma_at_every_scalar(plant):
     a = _design(plant, alpha=[3.0, 10.0], beta2=[3.0, 10.0])
     tried = a.extras["search"]
     assert [(r["alpha"], r["beta2"]) for r in tried] == [(3, 3), (3, 10), (10, 3), (10, 10)]
-    assert all(r["gamma"] is not None for r in tried)
-    assert a.gamma == pytest.approx(min(r["gamma"] for r in tried))
-    assert a.extras["scalars"]["alpha"] == min(tried, key=lambda r: r["gamma"])["alpha"]
+    assert all(r["gamma"] is not None for r in tried)  # the LMI optimum at every point
+    certified = [r for r in tried if r["certified_gamma"] is not None]
+    chosen = min(certified, key=lambda r: r["certified_gamma"])
+    assert a.gamma == chosen["certified_gamma"]
+    assert (a.extras["scalars"]["alpha"], a.extras["scalars"]["beta2"]) == (
+        chosen["alpha"], chosen["beta2"])
+    assert all(r["gamma"] <= r["certified_gamma"] for r in certified)  # centring raises γ
+    assert all(r["gamma"] > a.gamma for r in tried if r["certified_gamma"] is None)
+    # the least certified γ of the grid, as if every point had been certified alone
+    alone = [_design(plant, alpha=[r["alpha"]], beta2=[r["beta2"]]).gamma for r in tried]
+    assert a.gamma == min(alone)
     assert len(a.tables[0].rows) == 4
-    numbers = {k for k, v in tried[0].items() if isinstance(v, float) and k != "gamma"}
+    numbers = {k for k, v in tried[0].items() if isinstance(v, float)
+               and not k.endswith("gamma")}
     assert numbers <= set(a.extras["search_labels"])  # every scalar named, with its unit
     assert all(label.endswith(")") for label in a.extras["search_labels"].values())
 
@@ -131,8 +140,9 @@ def test_a_kept_program_gives_the_design_a_fresh_one_does(plant):
     assert len(input_delay._KEPT) == 1
     input_delay._KEPT.clear()
     fresh = _design(plant, beta2=[10.0])
-    assert kept.extras["search"][1]["gamma"] == fresh.gamma
-    assert kept.extras["search"][0]["gamma"] != fresh.gamma
+    assert kept.extras["search"][1]["gamma"] == fresh.extras["search"][0]["gamma"]
+    assert kept.extras["search"][0]["gamma"] != fresh.extras["search"][0]["gamma"]
+    assert kept.gamma == fresh.gamma  # β2 = 10 certified on the kept program, to the last bit
 
 
 def test_only_the_ratio_of_beta2_to_beta1_matters(finite, plant):

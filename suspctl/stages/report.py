@@ -61,11 +61,13 @@ def _with_commanded(runs: dict[str, Run], meta: dict,
 
 
 def _searched(points: list[dict]) -> list[str]:
-    """The scalars a design's search varied (numbers other than γ taking more than one
-    value), at most two; none for a search of fewer than three points."""
+    """The scalars a design's search varied (numbers other than its γs, "gamma" and
+    "certified_gamma", taking more than one value), at most two; none for a search of
+    fewer than three points."""
     if len(points) < 3:
         return []
-    keys = [k for k, v in points[0].items() if k != "gamma" and isinstance(v, (int, float))
+    keys = [k for k, v in points[0].items() if not k.endswith("gamma")
+            and isinstance(v, (int, float))
             and not isinstance(v, bool) and len({p.get(k) for p in points}) > 1]
     return keys[:2]
 
@@ -262,7 +264,9 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
             named = [design.get("search_labels", {}).get(k, k).split(" (")[0] for k in keys]
             failed = sorted({p.get("status", "no γ").replace("_", " ") for p in points
                              if p.get("gamma") is None})
-            listed.append((path, f"{labels[c]}: the bound γ at every searched value of "
+            bound = ("the LMI optimum γ" if "certified_gamma" in points[0]
+                     else "the bound γ")  # a search that certifies only its contenders
+            listed.append((path, f"{labels[c]}: {bound} at every searched value of "
                                  f"{' and '.join(named)}; the design's own "
                                  "(framed, or the dashed line)."
                                  + (f" Blank: no γ there ({', '.join(failed)})."

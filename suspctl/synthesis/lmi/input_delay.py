@@ -243,23 +243,42 @@ class InputDelayHinfSpec(LmiDesignSpec):
                 "reachable_set": self.reachable_set, "rho": self.rho / T0}
 
     def solve(self, d: DesignData) -> Solution:
-        tried, best = [], None
-        for alpha, beta2 in product(self.alpha, self.beta2):
+        """The LMI optimum γ at every (α, β2) of the grid (phase 1 alone, each at the first
+        time unit where Clarabel succeeds), then the least certified γ: the points are
+        certified (centred, :meth:`LmiProgram.solve`) in the order of their optima until
+        the next optimum exceeds the least certified γ, which no later point can then
+        undercut (centring only raises γ). The design is the grid's least certified γ, as
+        if every point had been certified (ties to the earlier point of the grid), at the
+        cost of one or two centrings instead of one per point."""
+        tried, optima = [], {}
+        for i, (alpha, beta2) in enumerate(product(self.alpha, self.beta2)):
             for T0 in self.time_units:
-                outcome, values = self._solve_at(d, T0, alpha, beta2)
-                if values:
+                outcome = self._minimum_at(d, T0, alpha, beta2)
+                if outcome.status == "optimal":
+                    optima[i] = outcome.objective
                     break
             tried.append({"alpha": alpha, "beta1": self.beta1, "beta2": beta2,
-                          "time_unit": T0 if values else None, "status": outcome.status,
-                          "message": outcome.message,
-                          "gamma": float(np.sqrt(values["g"])) if values else None})
-            if values and (best is None or values["g"] < best[1]["g"]):
-                best = (outcome, values)
+                          "time_unit": T0 if i in optima else None, "status": outcome.status,
+                          "message": outcome.message, "certified_gamma": None,
+                          "gamma": float(np.sqrt(optima[i])) if i in optima else None})
+        best = None
+        for i in sorted(optima, key=lambda i: (optima[i], i)):
+            if best is not None and optima[i] > best[2]["g"]:
+                break
+            point = tried[i]
+            for T0 in self.time_units[self.time_units.index(point["time_unit"]):]:
+                certified, values = self._solve_at(d, T0, point["alpha"], point["beta2"])
+                if values:
+                    point["certified_gamma"] = float(np.sqrt(values["g"]))
+                    if best is None or (values["g"], i) < (best[2]["g"], best[0]):
+                        best = (i, certified, values)
+                    break
+            outcome = certified
         search = self._search_table(tried)
         if best is None:
             return Solution(outcome, tables=[search],
                             extras={"search": tried, "search_labels": SEARCH_LABELS})
-        outcome, values = best
+        _, outcome, values = best
         T0, alpha, beta2 = values["scalars"]
         check = self._delayed_check(d, values)
         return Solution(outcome, values, [search, _check_table(check, self.delay)],
@@ -271,9 +290,13 @@ class InputDelayHinfSpec(LmiDesignSpec):
         kind = (f"finite frequency {self.band_hz[0]:g}–{self.band_hz[1]:g} Hz"
                 if self.frequency == "finite" else "entire frequency")
         return Table(f"γ of Theorem 6.4 ({kind}, d = {self.delay * 1e3:g} ms, reachable set "
-                     f"{self.reachable_set}) at every searched scalar",
-                     ["α (1/s)", "β1", "β2 (1/s)", "γ", "time unit T0 (s)", "solver"],
-                     [[r["alpha"], r["beta1"], r["beta2"], r["gamma"], r["time_unit"],
+                     f"{self.reachable_set}) at every searched scalar: the LMI optimum, and "
+                     "the certified γ (centred) of the points whose optimum could undercut "
+                     "the least certified one",
+                     ["α (1/s)", "β1", "β2 (1/s)", "γ, LMI optimum", "γ, certified",
+                      "time unit T0 (s)", "solver"],
+                     [[r["alpha"], r["beta1"], r["beta2"], r["gamma"], r["certified_gamma"],
+                       r["time_unit"],
                        r["status"] + (f" ({r['message']})" if r["message"] else "")]
                       for r in tried])
 
@@ -312,13 +335,25 @@ class InputDelayHinfSpec(LmiDesignSpec):
         return _KEPT.get({"data": asdict(d), "time_unit": T0, **args,
                           "fixed_gain": self.fixed_gain}, build)
 
-    def _solve_at(self, d: DesignData, T0: float, alpha: float,
-                  beta2: float) -> tuple[Outcome, dict]:
-        """One solve at given scalars, time in units of T0; the printed finite-frequency
-        version gets its P̄2 after (:func:`printed_p2`)."""
+    def _minimum_at(self, d: DesignData, T0: float, alpha: float, beta2: float) -> Outcome:
+        """Phase 1 alone at given scalars, time in units of T0 (γ² is the same in any)."""
+        prog, v, _ = self._program_at(d, T0, alpha, beta2)
+        return prog.minimum(v["g"], self.solver_name)
+
+    def _program_at(self, d: DesignData, T0: float, alpha: float,
+                    beta2: float) -> tuple[LmiProgram, dict, DesignData]:
+        """The kept program of time unit T0 with its scalars set to α, β2: (program,
+        variables, the data in that time unit)."""
         d = replace(d, A=T0 * d.A, B=T0 * d.B, Bw=T0 * d.Bw)
         prog, v, scalars = self.program(d, T0)
         scalars["alpha"].value, scalars["beta2"].value = alpha * T0, beta2 * T0
+        return prog, v, d
+
+    def _solve_at(self, d: DesignData, T0: float, alpha: float,
+                  beta2: float) -> tuple[Outcome, dict]:
+        """One certified solve at given scalars, time in units of T0; the printed
+        finite-frequency version gets its P̄2 after (:func:`printed_p2`)."""
+        prog, v, d = self._program_at(d, T0, alpha, beta2)
         outcome = prog.solve(v["g"], self.solver_name)
         if outcome.status != "optimal":
             return outcome, {}

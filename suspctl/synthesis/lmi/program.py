@@ -105,10 +105,11 @@ class LmiProgram:
         self.blocks[name] = (M, +1)
         self.constraints.append(M >> eps * np.eye(M.shape[0]))
 
-    def solve(self, objective: cp.Variable, solver: str = "CLARABEL",
-              backoffs: tuple[float, ...] = BACKOFFS) -> Outcome:
-        """Minimise ``objective`` (a scalar variable, γ²), then centre (see module doc) at
-        the least of ``backoffs`` that gives a strictly feasible point."""
+    def minimum(self, objective: cp.Variable, solver: str = "CLARABEL") -> Outcome:
+        """Phase (1) alone: the least ``objective`` (a scalar variable, γ²), not centred:
+        the variables are left on the boundary, where a tight inequality may fail by
+        ~1e-8. What a search over scalars compares (:meth:`solve` certifies the one it
+        keeps); the message says "inaccurate" when the solver does."""
         start = time.perf_counter()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)  # cvxpy's "may be inaccurate"
@@ -119,23 +120,35 @@ class LmiProgram:
                     if self.keep:
                         self._kept["first"] = first
                 first.solve(solver=solver)
-                if first.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
-                    status = ("infeasible" if first.status in (cp.INFEASIBLE,
-                                                               cp.INFEASIBLE_INACCURATE)
-                              else "solver_failed")
-                    return Outcome(status, None, solver, time.perf_counter() - start,
-                                   str(first.status))
-                best = float(objective.value)
-                optimum = self._values()
             except cp.error.SolverError as e:
                 return Outcome("solver_failed", None, solver, time.perf_counter() - start,
                                str(e))
+        if first.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
+            status = ("infeasible" if first.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE)
+                      else "solver_failed")
+            return Outcome(status, None, solver, time.perf_counter() - start, str(first.status))
+        best = float(objective.value)
+        return Outcome("optimal", best, solver, time.perf_counter() - start,
+                       "inaccurate" if first.status == cp.OPTIMAL_INACCURATE else "",
+                       optimum=best)
+
+    def solve(self, objective: cp.Variable, solver: str = "CLARABEL",
+              backoffs: tuple[float, ...] = BACKOFFS) -> Outcome:
+        """Minimise ``objective`` (a scalar variable, γ²), then centre (see module doc) at
+        the least of ``backoffs`` that gives a strictly feasible point."""
+        start = time.perf_counter()
+        first = self.minimum(objective, solver)
+        if first.status != "optimal":
+            return first
+        best, optimum = first.objective, self._values()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
             status, backoff = self._least_backoff(objective, best, backoffs, solver)
         if backoff is None:
             return Outcome("solver_failed", None, solver, time.perf_counter() - start,
                            f"no strictly feasible point within {backoffs[-1]:g} of the optimum "
                            f"({status})")
-        notes = ["inaccurate"] if cp.OPTIMAL_INACCURATE in (first.status, status) else []
+        notes = ["inaccurate"] if first.message or status == cp.OPTIMAL_INACCURATE else []
         if backoff != backoffs[0]:
             margin = self._approach(optimum)
             notes.append(f"γ² {float(objective.value) / best - 1:.2g} above the optimum at a "
