@@ -200,8 +200,8 @@ LEGEND_GAP = 0.1
 def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
     """The legend under the figure's axes, outside every one, in up to ``columns``
     columns, fewer where their labels would be wider than the figure (which widens
-    only for a single label wider than itself); the figure grows by the legend's height
-    and tight_layout fits the axes above it, so the figure needs no cropping."""
+    only for a single label wider than itself); tight_layout fits the axes, then the
+    figure grows by the legend's height under them, so it needs no cropping."""
     fig = ax.figure
     if handles is None:
         handles, labels = ax.get_legend_handles_labels()
@@ -217,11 +217,16 @@ def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
         if box.width / fig.dpi <= width - 2 * LEGEND_GAP or ncol == 1:
             break
         legend.remove()
-    width = max(width, box.width / fig.dpi + 2 * LEGEND_GAP)
+    fig.set_size_inches(max(width, box.width / fig.dpi + 2 * LEGEND_GAP), height)
+    fig.tight_layout()
+    # The legend's height added under the axes, which keep their sizes and gaps: one
+    # layout pass, where tight_layout(rect=...) takes two.
     below = box.height / fig.dpi + LEGEND_GAP
-    fig.set_size_inches(width, height + below)
+    params = fig.subplotpars
+    fig.set_size_inches(fig.get_size_inches()[0], height + below)
+    fig.subplots_adjust(bottom=(params.bottom * height + below) / (height + below),
+                        top=(params.top * height + below) / (height + below))
     legend.set_bbox_to_anchor((0.5, LEGEND_GAP / (height + below)), fig.transFigure)
-    fig.tight_layout(rect=(0, below / (height + below), 1, 1))
 
 
 def _group(run: dict[str, np.ndarray], names: list[str], meta: dict[str, Signal],
