@@ -87,3 +87,21 @@ def test_h2_quadrature_reaches_past_a_fast_pole(monkeypatch):
     gram = np.sqrt(solve_continuous_lyapunov(Loop.A, -Loop.Bw @ Loop.Bw.T)[0, 0])
     assert out["gramian"] == pytest.approx(gram, rel=1e-12)
     assert out["rel_diff"] < 1e-4
+
+
+def test_band_norm_grid_is_python_controls_grid_and_checked_against_it():
+    """A lightly damped 4.4 Hz mode with feedthrough, two outputs, over 4–8 Hz: the
+    uniform grid's peak is python-control's on the same grid (its frequency too), and
+    python_control_rel_diff is at rounding level; a grid that dropped D would not be."""
+    w, zeta = 2 * np.pi * 4.4, 0.02
+    system = control.ss([[0.0, 1.0], [-w**2, -2 * zeta * w]], [[0.0], [1.0]],
+                        [[1.0, 0.0], [0.0, 1.0]], [[0.0], [0.3]])
+    out = frequency.band_two_ways(sigma_of_system(system), system, (4.0, 8.0), 200)
+    f = np.linspace(4.0, 8.0, 20 * 200)
+    theirs = sigma_of_system(system)(f)
+    assert out["uniform_grid"] == pytest.approx(np.max(theirs), rel=1e-12)
+    assert out["uniform_grid_f_hz"] == f[np.argmax(theirs)]
+    assert out["python_control_rel_diff"] < 1e-12 and out["rel_diff"] < 1e-6
+    no_feedthrough = control.ss(system.A, system.B, system.C, np.zeros((2, 1)))
+    wrong = frequency.band_two_ways(sigma_of_system(system), no_feedthrough, (4.0, 8.0), 200)
+    assert wrong["rel_diff"] > 1e-3

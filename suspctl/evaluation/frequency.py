@@ -5,8 +5,9 @@
   search around the peak; (b) python-control's ``linfnorm`` (SLICOT AB13DD, Hamiltonian
   bisection). Their relative difference is part of the certificate.
 - Band-limited H∞ norm over [f1, f2] (the finite-frequency index of Theorem 3.5):
-  (a) logarithmic sweep + refinement; (b) python-control's ``frequency_response`` on a
-  dense uniform grid.
+  (a) logarithmic sweep + refinement; (b) the largest σ̄ on a dense uniform grid, that and
+  the sweep's peak checked against python-control's ``frequency_response`` (SLICOT TB05AD)
+  at their frequencies (``python_control_rel_diff``).
 - H2 norm: (a) controllability Gramian, ‖G‖2² = tr(C W Cᵀ), A W + W Aᵀ + Bw Bwᵀ = 0;
   (b) the frequency integral (1/π)∫₀^∞ ‖G(jω)‖F² dω on a logarithmic grid.
 """
@@ -33,15 +34,20 @@ the solves; each frequency's solve is the same in a chunk as in one batch."""
 
 def response(cl: ClosedLoop, output: str, f_hz: np.ndarray) -> np.ndarray:
     """G(j2πf) of w → output, shape (F, n_out, n_w)."""
-    C, F = cl.C[output], cl.F[output]
-    n = cl.A.shape[0]
+    return state_space_response(cl.A, cl.Bw, cl.C[output], cl.F[output], f_hz)
+
+
+def state_space_response(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray,
+                         f_hz: np.ndarray) -> np.ndarray:
+    """C (j2πf I − A)⁻¹ B + D, shape (F, n_out, n_in)."""
+    n = A.shape[0]
     f_hz = np.asarray(f_hz, dtype=float)
-    G = np.empty((f_hz.size, C.shape[0], cl.Bw.shape[1]), dtype=complex)
+    G = np.empty((f_hz.size, C.shape[0], B.shape[1]), dtype=complex)
     for i in range(0, f_hz.size, RESPONSE_CHUNK):
         s = 2j * np.pi * f_hz[i:i + RESPONSE_CHUNK]
-        X = np.linalg.solve(s[:, None, None] * np.eye(n) - cl.A,
-                            np.broadcast_to(cl.Bw, (s.size,) + cl.Bw.shape))
-        G[i:i + RESPONSE_CHUNK] = C @ X + F
+        X = np.linalg.solve(s[:, None, None] * np.eye(n) - A,
+                            np.broadcast_to(B, (s.size,) + B.shape))
+        G[i:i + RESPONSE_CHUNK] = C @ X + D
     return G
 
 
@@ -112,15 +118,24 @@ def hinf_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.Sta
 
 def band_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.StateSpace,
                   band: tuple[float, float], n: int, second: str = "uniform_grid") -> dict:
-    """The H∞ norm over f1 ≤ f ≤ f2 two ways: ``sigma`` swept and refined, and ``system``'s
-    frequency response (python-control) on a dense uniform grid, reported as ``second``."""
+    """The H∞ norm over f1 ≤ f ≤ f2 two ways: ``sigma`` swept and refined, and the
+    largest σ̄ of ``system`` on a dense uniform grid of 20 n points, reported as ``second``;
+    ``system``'s σ̄ at the grid's peak and at the sweep's is checked against python-control's
+    frequency response (SLICOT TB05AD): ``python_control_rel_diff``, the larger relative
+    difference. (python-control on the whole grid, one SLICOT call a frequency, took 0.2 s
+    a loop: of the order of 30 s in a reproduce-all, for 128 band norms.)"""
     sweep, f_sweep = refined_peak(sigma, np.geomspace(band[0], band[1], n))
     f = np.linspace(band[0], band[1], 20 * n)
-    G = system.frequency_response(2 * np.pi * f, squeeze=False).complex
-    grid = np.linalg.svd(np.moveaxis(G, -1, 0), compute_uv=False)[:, 0]
+    A, B, C, D = (np.asarray(M, dtype=float) for M in (system.A, system.B, system.C, system.D))
+    grid = sigma_of(state_space_response(A, B, C, D, f))
+    f_grid = float(f[np.argmax(grid)])
+    at = np.sort([f_grid, f_sweep])  # python-control sorts the frequencies it is given
+    ours = sigma_of(state_space_response(A, B, C, D, at))
+    G = system.frequency_response(2 * np.pi * at, squeeze=False).complex
+    theirs = sigma_of(np.moveaxis(G, -1, 0))
     return {"sweep": sweep, "sweep_f_hz": f_sweep, second: float(np.max(grid)),
-            f"{second}_f_hz": float(f[np.argmax(grid)]),
-            "rel_diff": _rel(sweep, float(np.max(grid)))}
+            f"{second}_f_hz": f_grid, "rel_diff": _rel(sweep, float(np.max(grid))),
+            "python_control_rel_diff": float(max(_rel(a, b) for a, b in zip(ours, theirs)))}
 
 
 def hinf_norm(cl: ClosedLoop, output: str, f_range: tuple[float, float], n: int) -> dict:
