@@ -89,13 +89,20 @@ def test_h2_quadrature_reaches_past_a_fast_pole(monkeypatch):
     assert out["rel_diff"] < 1e-4
 
 
-def test_band_norm_grid_is_python_controls_grid_and_checked_against_it():
-    """A lightly damped 4.4 Hz mode with feedthrough, two outputs, over 4–8 Hz: the
+@pytest.mark.parametrize("modes", [1, 11], ids=["batched", "slicot_grid"])
+def test_band_norm_grid_is_python_controls_grid_and_checked_against_it(modes):
+    """Lightly damped modes about 4.4 Hz with feedthrough, two outputs, over 4–8 Hz (2
+    states: the grid solved in batches; 22, beyond BATCHED_STATES: by python-control): the
     uniform grid's peak is python-control's on the same grid (its frequency too), and
     python_control_rel_diff is at rounding level; a grid that dropped D would not be."""
-    w, zeta = 2 * np.pi * 4.4, 0.02
-    system = control.ss([[0.0, 1.0], [-w**2, -2 * zeta * w]], [[0.0], [1.0]],
-                        [[1.0, 0.0], [0.0, 1.0]], [[0.0], [0.3]])
+    A = np.zeros((2 * modes, 2 * modes))
+    for k in range(modes):
+        w, zeta = 2 * np.pi * (4.4 + 0.05 * k), 0.02
+        A[2 * k:2 * k + 2, 2 * k:2 * k + 2] = [[0.0, 1.0], [-w**2, -2 * zeta * w]]
+    B = np.tile([[0.0], [1.0]], (modes, 1)) / modes
+    C = np.vstack([np.tile([1.0, 0.0], modes), np.tile([0.0, 1.0], modes)])
+    assert (2 * modes <= frequency.BATCHED_STATES) == (modes == 1)
+    system = control.ss(A, B, C, [[0.0], [0.3]])
     out = frequency.band_two_ways(sigma_of_system(system), system, (4.0, 8.0), 200)
     f = np.linspace(4.0, 8.0, 20 * 200)
     theirs = sigma_of_system(system)(f)

@@ -120,9 +120,12 @@ def test_search_records_gamma_at_every_scalar(plant):
         chosen["alpha"], chosen["beta2"])
     assert all(r["gamma"] <= r["certified_gamma"] for r in certified)  # centring raises γ
     assert all(r["gamma"] > a.gamma for r in tried if r["certified_gamma"] is None)
-    # the least certified γ of the grid, as if every point had been certified alone
-    alone = [_design(plant, alpha=[r["alpha"]], beta2=[r["beta2"]]).gamma for r in tried]
-    assert a.gamma == min(alone)
+    # the least certified γ of the grid, as if every point had been certified
+    spec = InputDelayHinfSpec(type="input_delay_hinf", **{**POINT, "alpha": [3.0, 10.0],
+                                                          "beta2": [3.0, 10.0]})
+    d = spec.design_data(plant, LIMITS, spec.scale)
+    every = [spec._solve_at(d, r["time_unit"], r["alpha"], r["beta2"])[1]["g"] for r in tried]
+    assert a.gamma == np.sqrt(min(every))
     assert len(a.tables[0].rows) == 4
     numbers = {k for k, v in tried[0].items() if isinstance(v, float)
                and not k.endswith("gamma")}

@@ -26,6 +26,13 @@ if TYPE_CHECKING:
     import control
 
 
+BATCHED_STATES = 20
+"""The most states for which :func:`band_two_ways` solves its uniform grid in batches:
+the batched dense solve costs about n³ a frequency, SLICOT's Hessenberg form (one call a
+frequency, through Python) about the same at any size up to 40; 40 000 frequencies took
+0.12 / 0.26 s at 8 states, 0.27 / 0.29 s at 20, 1.17 / 0.35 s at 36 (the Padé loop of a
+delayed actuator)."""
+
 RESPONSE_CHUNK = 1024
 """Frequencies solved at once by :func:`response`: the H2 integral's 50 000 would need
 arrays of 50 000 n×n complex matrices (157 MB at n = 14), whose allocation costs more than
@@ -119,15 +126,20 @@ def hinf_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.Sta
 def band_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.StateSpace,
                   band: tuple[float, float], n: int, second: str = "uniform_grid") -> dict:
     """The H∞ norm over f1 ≤ f ≤ f2 two ways: ``sigma`` swept and refined, and the
-    largest σ̄ of ``system`` on a dense uniform grid of 20 n points, reported as ``second``;
-    ``system``'s σ̄ at the grid's peak and at the sweep's is checked against python-control's
-    frequency response (SLICOT TB05AD): ``python_control_rel_diff``, the larger relative
-    difference. (python-control on the whole grid, one SLICOT call a frequency, took 0.2 s
-    a loop: of the order of 30 s in a reproduce-all, for 128 band norms.)"""
+    largest σ̄ of ``system`` on a dense uniform grid of 20 n points, reported as ``second``,
+    solved in batches up to BATCHED_STATES states and by python-control's frequency
+    response (SLICOT TB05AD) beyond; ``system``'s σ̄ at the grid's peak and at the sweep's
+    by both is checked: ``python_control_rel_diff``, the larger relative difference.
+    (python-control on every grid, one SLICOT call a frequency, took 0.2–0.3 s a loop: of
+    the order of 30 s in a reproduce-all, for its 134 band norms.)"""
     sweep, f_sweep = refined_peak(sigma, np.geomspace(band[0], band[1], n))
     f = np.linspace(band[0], band[1], 20 * n)
     A, B, C, D = (np.asarray(M, dtype=float) for M in (system.A, system.B, system.C, system.D))
-    grid = sigma_of(state_space_response(A, B, C, D, f))
+    if A.shape[0] <= BATCHED_STATES:
+        grid = sigma_of(state_space_response(A, B, C, D, f))
+    else:
+        G = system.frequency_response(2 * np.pi * f, squeeze=False).complex
+        grid = sigma_of(np.moveaxis(G, -1, 0))
     f_grid = float(f[np.argmax(grid)])
     at = np.sort([f_grid, f_sweep])  # python-control sorts the frequencies it is given
     ours = sigma_of(state_space_response(A, B, C, D, at))
