@@ -31,9 +31,9 @@ def drawn(monkeypatch):
 
     def keep(fig, laid_out=False):
         fig.canvas.draw()
-        if laid_out and figures.fits(fig):  # saved uncropped
+        fig.uncropped = laid_out and figures.fits(fig)  # as _png decides
+        if fig.uncropped:
             _inside(fig)
-        fig.uncropped = laid_out and figures.fits(fig)
         kept.append(fig)
         return b""
 

@@ -135,19 +135,22 @@ def band_two_ways(sigma: Callable[[np.ndarray], np.ndarray], system: control.Sta
     sweep, f_sweep = refined_peak(sigma, np.geomspace(band[0], band[1], n))
     f = np.linspace(band[0], band[1], 20 * n)
     A, B, C, D = (np.asarray(M, dtype=float) for M in (system.A, system.B, system.C, system.D))
-    if A.shape[0] <= BATCHED_STATES:
-        grid = sigma_of(state_space_response(A, B, C, D, f))
-    else:
-        G = system.frequency_response(2 * np.pi * f, squeeze=False).complex
-        grid = sigma_of(np.moveaxis(G, -1, 0))
+    grid = (sigma_of(state_space_response(A, B, C, D, f)) if A.shape[0] <= BATCHED_STATES
+            else _python_control_sigma(system, f))
     f_grid = float(f[np.argmax(grid)])
-    at = np.sort([f_grid, f_sweep])  # python-control sorts the frequencies it is given
+    at = np.sort([f_grid, f_sweep])
     ours = sigma_of(state_space_response(A, B, C, D, at))
-    G = system.frequency_response(2 * np.pi * at, squeeze=False).complex
-    theirs = sigma_of(np.moveaxis(G, -1, 0))
+    theirs = _python_control_sigma(system, at)
     return {"sweep": sweep, "sweep_f_hz": f_sweep, second: float(np.max(grid)),
             f"{second}_f_hz": f_grid, "rel_diff": _rel(sweep, float(np.max(grid))),
             "python_control_rel_diff": float(max(_rel(a, b) for a, b in zip(ours, theirs)))}
+
+
+def _python_control_sigma(system: control.StateSpace, f_hz: np.ndarray) -> np.ndarray:
+    """σ̄ of ``system`` at the increasing frequencies ``f_hz`` by python-control's frequency
+    response (SLICOT TB05AD), which sorts the frequencies it is given."""
+    G = system.frequency_response(2 * np.pi * f_hz, squeeze=False).complex
+    return sigma_of(np.moveaxis(G, -1, 0))
 
 
 def hinf_norm(cl: ClosedLoop, output: str, f_range: tuple[float, float], n: int) -> dict:

@@ -148,7 +148,8 @@ class LmiProgram:
             return Outcome("solver_failed", None, solver, time.perf_counter() - start,
                            f"no strictly feasible point within {backoffs[-1]:g} of the optimum "
                            f"({status})")
-        notes = ["inaccurate"] if first.message or status == cp.OPTIMAL_INACCURATE else []
+        inaccurate = first.message == "inaccurate" or status == cp.OPTIMAL_INACCURATE
+        notes = ["inaccurate"] if inaccurate else []
         if backoff != backoffs[0]:
             margin = self._approach(optimum)
             notes.append(f"γ² {float(objective.value) / best - 1:.2g} above the optimum at a "
@@ -234,8 +235,8 @@ class LmiProgram:
 
     def _centre(self, objective, best: float, backoff: float, solver: str):
         """Maximise the common margin t with γ² ≤ best·(1 + backoff). The problem, its
-        bound a Parameter, is built once per program: the backoffs tried in turn (as many
-        as 20 on Sect. 3.2's Σ1) are canonicalised once."""
+        bound a Parameter, is built once per program: the backoffs tried (8 on Sect. 3.2's
+        Σ1, see IN_TURN) are canonicalised once."""
         if "centre" not in self._kept:
             t, bound = cp.Variable(), cp.Parameter(nonneg=True)
             centred = [M << -t * np.eye(M.shape[0]) if sign < 0
