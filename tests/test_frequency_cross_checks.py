@@ -68,25 +68,42 @@ def test_fastest_pole_in_hz():
     assert fastest_pole_hz(np.diag([-3.0, -2 * np.pi * 1e4])) == pytest.approx(1e4)
 
 
-def test_h2_quadrature_reaches_past_a_fast_pole(monkeypatch):
-    """A first-order lag at 1e6 rad/s: its |G|² holds half its H2 norm² beyond 1e6 rad/s,
-    so a quadrature stopping at 1e7 rad/s would miss 6 % of the norm²."""
+class _Loop:
+    """The closed-loop fields h2_norm reads, of a state-space triple."""
 
-    class Loop:
-        A = np.array([[-1e6]])
-        Bw = np.array([[1e6]])
-        C = {"y": np.array([[1.0]])}
-        F = {"y": np.array([[0.0]])}
+    def __init__(self, A, B, C):
+        self.A, self.Bw = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
+        self.C = {"y": np.asarray(C, dtype=float)}
+        self.F = {"y": np.zeros((self.C["y"].shape[0], self.Bw.shape[1]))}
 
-    def response(cl, output, f_hz):
-        s = 2j * np.pi * np.asarray(f_hz)
-        return (1e6 / (s + 1e6))[:, None, None]
 
-    monkeypatch.setattr(frequency, "response", response)
-    out = frequency.h2_norm(Loop, "y")
-    gram = np.sqrt(solve_continuous_lyapunov(Loop.A, -Loop.Bw @ Loop.Bw.T)[0, 0])
-    assert out["gramian"] == pytest.approx(gram, rel=1e-12)
-    assert out["rel_diff"] < 1e-4
+def _gramian_norm(loop: _Loop) -> float:
+    W = solve_continuous_lyapunov(loop.A, -loop.Bw @ loop.Bw.T)
+    return float(np.sqrt(np.trace(loop.C["y"] @ W @ loop.C["y"].T)))
+
+
+def test_h2_quadrature_takes_the_tails_of_a_lag_past_its_pole():
+    """A first-order lag at 1e6 rad/s, G(0) = 1: its |G|² is 1 below the quadrature's
+    range and 1e12/ω² above it; either tail left out costs 1e-8 of the norm²."""
+    loop = _Loop([[-1e6]], [[1e6]], [[1.0]])
+    out = frequency.h2_norm(loop, "y")
+    assert out["gramian"] == pytest.approx(np.sqrt(1e6 / 2), rel=1e-12)
+    assert out["rel_diff"] < 1e-10
+
+
+@pytest.mark.parametrize("zeta", [0.5, 0.02, 0.002])
+def test_h2_quadrature_resolves_a_lightly_damped_mode(zeta):
+    """Two modes, at 1.2 Hz and 11 Hz, the second of damping ζ, through two outputs: the
+    step follows the least damping, so the integral agrees with the Gramian to 1e-10 at
+    every ζ (a fixed step fit for ζ = 0.5 misses ζ = 0.002's resonance)."""
+    A = np.zeros((4, 4))
+    for k, (f, z) in enumerate([(1.2, 0.3), (11.0, zeta)]):
+        w = 2 * np.pi * f
+        A[2 * k:2 * k + 2, 2 * k:2 * k + 2] = [[0, 1], [-w**2, -2 * z * w]]
+    loop = _Loop(A, [[0.0], [1.0], [0.0], [3.0]], [[1.0, 0.2, 0.5, 0.0], [0.0, 0.0, 1.0, 0.1]])
+    out = frequency.h2_norm(loop, "y")
+    assert out["gramian"] == pytest.approx(_gramian_norm(loop), rel=1e-14)
+    assert out["rel_diff"] < 1e-10
 
 
 @pytest.mark.parametrize("modes", [1, 11], ids=["batched", "slicot_grid"])

@@ -18,8 +18,9 @@
 # Quantities that are zero by construction (passive force) compare absolutely.
 "*.force.*": {rtol: 1.0e-6, atol: 1.0e-6}
 # Two-way norm cross-checks: the relative difference of two computations of one norm,
-# 1e-16..1e-9 for peaks (at rounding level: compared absolutely, to 1e-9) and 1e-6..1e-3
-# for quadratures (compared to a thousandth of themselves). The invariant gate
+# 1e-16..1e-9 for peaks (at rounding level: compared absolutely, to 1e-9) and up to 1e-7
+# (the H2 integral) or 1e-3 (the self-powered criterion's) for quadratures (compared to a
+# thousandth of themselves). The invariant gate
 # (`suspctl check`) bounds their size; this catches a change of it.
 "*controllers.*.rel_diff": {rtol: 1.0e-3, atol: 1.0e-9}
 # Published-vs-reproduced differences follow the reproduced number: to 1e-5 (a thousandth

@@ -9,7 +9,8 @@
   the sweep's peak checked against python-control's ``frequency_response`` (SLICOT TB05AD)
   at their frequencies (``python_control_rel_diff``).
 - H2 norm: (a) controllability Gramian, ‖G‖2² = tr(C W Cᵀ), A W + W Aᵀ + Bw Bwᵀ = 0;
-  (b) the frequency integral (1/π)∫₀^∞ ‖G(jω)‖F² dω on a logarithmic grid.
+  (b) the frequency integral (1/π)∫₀^∞ ‖G(jω)‖F² dω, the trapezoid rule in ln ω with a
+  step set by the poles' damping (:func:`squared_norm_integral`).
 """
 
 from __future__ import annotations
@@ -173,14 +174,45 @@ def h2_norm(cl: ClosedLoop, output: str) -> dict:
     C = cl.C[output]
     W = solve_continuous_lyapunov(cl.A, -cl.Bw @ cl.Bw.T)
     gram = float(np.sqrt(max(np.trace(C @ W @ C.T), 0.0)))
-    # Far past every pole: the |G|² tail beyond ω_max holds about ω_pole/ω_max of the norm²
-    # (1e5 rad/s left 2e-3 of the norm for a pole at 571 rad/s), so ω_max is 1e4 times the
-    # fastest pole, and at least 1e7 rad/s.
-    w_top = max(1e7, 1e4 * 2 * np.pi * fastest_pole_hz(cl.A))
-    w = np.geomspace(1e-4, w_top, 50000 + int(2000 * max(np.log10(w_top / 1e7), 0)))
-    G = response(cl, output, w / (2 * np.pi))
-    integral = float(np.sqrt(np.trapezoid(np.sum(np.abs(G) ** 2, axis=(1, 2)), w) / np.pi))
+    integral = float(np.sqrt(max(squared_norm_integral(cl.A, cl.Bw, C), 0.0)))
     return {"gramian": gram, "frequency_integral": integral, "rel_diff": _rel(gram, integral)}
+
+
+STEPS_PER_STRIP = 4
+"""Steps of ln ω in the distance of the integrand's nearest singularity from the real
+axis: the trapezoid rule's error falls as exp(−2π·STEPS_PER_STRIP), about 1e-11."""
+DECADES_PAST_POLES = 8
+"""How far below the slowest pole and above the fastest the quadrature runs (decades);
+the rest is the tails' leading terms."""
+MAX_QUADRATURE_POINTS = 200_000
+"""A loop whose poles are all but undamped gets a coarser step, not unbounded memory (its
+``rel_diff`` against the Gramian says what that cost)."""
+
+
+def squared_norm_integral(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> float:
+    """‖G‖2² = (1/π)∫₀^∞ ‖G(jω)‖F² dω of the stable, strictly proper G = C(sI − A)⁻¹B,
+    by the trapezoid rule in u = ln ω, ∫ ‖G(je^u)‖F² e^u du, which converges exponentially
+    for an integrand analytic in a strip about the real axis: a pole λ of G puts
+    singularities at u = ln(±jλ), arg(−jλ) ∈ (0, π) away from it (asin ζ for a mode of
+    damping ζ), and the step is a :data:`STEPS_PER_STRIP`-th of the least. Below ω_lo and
+    above ω_hi, :data:`DECADES_PAST_POLES` from the poles, the integrand is ‖G(0)‖F² and
+    ‖CB‖F²/ω² to O(ω²) and O(ω⁻⁴), which add ‖G(0)‖F² ω_lo and ‖CB‖F²/ω_hi. (A geometric
+    grid of 50 000 frequencies under numpy's trapezoid, which takes the grid as linear in
+    ω, agreed with the Gramian to 3e-5 at 20 times the cost; this agrees to 1e-11.)"""
+    poles = np.linalg.eigvals(A)
+    angle = np.angle(-1j * poles)
+    strip = float(np.min(np.minimum(angle, np.pi - angle)))
+    magnitude = np.abs(poles)
+    lo = np.log(magnitude.min()) - DECADES_PAST_POLES * np.log(10)
+    hi = np.log(magnitude.max()) + DECADES_PAST_POLES * np.log(10)
+    points = min(int(np.ceil((hi - lo) * STEPS_PER_STRIP / strip)) + 1, MAX_QUADRATURE_POINTS)
+    u, step = np.linspace(lo, hi, points, retstep=True)
+    w = np.exp(u)
+    G = state_space_response(A, B, C, np.zeros((C.shape[0], B.shape[1])), w / (2 * np.pi))
+    g = np.sum(np.abs(G) ** 2, axis=(1, 2)) * w
+    body = step * (np.sum(g) - (g[0] + g[-1]) / 2)
+    tails = np.sum(np.abs(C @ np.linalg.solve(A, B)) ** 2) * w[0] + np.sum((C @ B) ** 2) / w[-1]
+    return float((body + tails) / np.pi)
 
 
 def _rel(a: float, b: float) -> float:
