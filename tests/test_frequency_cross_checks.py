@@ -64,6 +64,29 @@ def test_peak_two_ways_agree_on_an_ill_scaled_loop():
     assert out["rel_diff"] < 1e-6
 
 
+@pytest.mark.parametrize("second", [0.5, 1.001], ids=["first_higher", "second_higher"])
+def test_refined_peak_finds_the_higher_of_two_peaks_between_grid_points(second):
+    """Peaks of heights 1 (at 3.3, narrow) and ``second`` (at 71.7, wide) between the
+    points of a coarse grid: the higher one's value and point as SciPy's bounded search
+    finds them, in a few batched calls of the function (not one a point)."""
+    calls = []
+
+    def g(x):
+        calls.append(x.size)
+        return 1 / (1 + ((x - 3.3) / 0.2) ** 2) + second / (1 + ((x - 71.7) / 2.0) ** 2)
+
+    from scipy.optimize import minimize_scalar
+
+    x0 = 3.3 if second < 1 else 71.7
+    exact = minimize_scalar(lambda x: -g(np.array([x]))[0], bounds=(x0 - 0.1, x0 + 0.1),
+                            method="bounded", options={"xatol": 1e-12})
+    calls.clear()
+    peak, at = frequency.refined_peak(g, np.geomspace(1.0, 100.0, 60))
+    assert peak == pytest.approx(-exact.fun, rel=1e-14)
+    assert at == pytest.approx(exact.x, rel=1e-6)
+    assert len(calls) <= 12
+
+
 def test_fastest_pole_in_hz():
     assert fastest_pole_hz(np.diag([-3.0, -2 * np.pi * 1e4])) == pytest.approx(1e4)
 

@@ -13,7 +13,7 @@ LMI, each quantity computed two ways:
   cascade of [2/2] Padé sections of delay d/N each. The rightmost roots must agree.
 - Frequency response G(jω) = (C + D K e^{−jωd})(jωI − A − BK e^{−jωd})⁻¹Bw + F and its
   largest singular value; the entire-frequency H∞ norm (a) by a dense logarithmic sweep of
-  the exact G refined by a bounded scalar search around the peaks, (b) python-control's
+  the exact G refined around the peaks, (b) python-control's
   ``linfnorm`` of the Padé loop; the band norm over [f1, f2] (a) by the same sweep,
   (b) the Padé loop on a dense uniform grid.
 """

@@ -1,8 +1,8 @@
 """Frequency responses and system norms of a closed loop, each computed two ways.
 
 - Maximum singular value σ̄(G(j2πf)) of w → output on a grid (Figs. 3.1, 6.1, 6.4).
-- Entire-frequency H∞ norm: (a) a dense logarithmic sweep refined by a bounded scalar
-  search around the peak; (b) python-control's ``linfnorm`` (SLICOT AB13DD, Hamiltonian
+- Entire-frequency H∞ norm: (a) a dense logarithmic sweep refined around the peak
+  (:func:`refined_peak`); (b) python-control's ``linfnorm`` (SLICOT AB13DD, Hamiltonian
   bisection). Their relative difference is part of the certificate.
 - Band-limited H∞ norm over [f1, f2] (the finite-frequency index of Theorem 3.5):
   (a) logarithmic sweep + refinement; (b) the largest σ̄ on a dense uniform grid, that and
@@ -70,21 +70,38 @@ def sigma_of(G: np.ndarray) -> np.ndarray:
     return np.linalg.svd(G, compute_uv=False)[:, 0]
 
 
-def refined_peak(sigma: Callable[[np.ndarray], np.ndarray], f: np.ndarray) -> tuple[float, float]:
-    """The largest σ̄ on the grid f (Hz), refined by a bounded scalar search around its
-    three highest grid points: (peak, frequency)."""
-    from scipy.optimize import minimize_scalar  # on first use: 0.14 s to import
+ZOOM_POINTS = 17
+"""Points a bracket of :func:`refined_peak` is sampled at each round: it narrows to the
+two sample intervals about its highest, an eighth of itself."""
 
+
+def refined_peak(sigma: Callable[[np.ndarray], np.ndarray], f: np.ndarray,
+                 rtol: float = 1e-9) -> tuple[float, float]:
+    """The largest value of ``sigma`` (a function of an increasing array of points, σ̄
+    at frequencies or a gain at angles) on the increasing grid f, refined around its three highest grid
+    points: each bracket [f_{i−1}, f_{i+1}] is sampled at :data:`ZOOM_POINTS` points and
+    narrowed to the neighbours of its highest, the three in one call of ``sigma`` a round,
+    until each is narrower than ``rtol`` of where it lies: (peak, point). (SciPy's bounded
+    scalar search took one call a point, some 30 a bracket: three quarters of a norm's
+    time went to calling.)"""
     s = sigma(f)
-    best_f, best = float(f[np.argmax(s)]), float(np.max(s))
-    for i in np.argsort(s)[-3:]:
-        a, b = f[max(i - 1, 0)], f[min(i + 1, f.size - 1)]
-        if b <= a:
-            continue
-        r = minimize_scalar(lambda x: -sigma(np.array([x]))[0],
-                            bounds=(a, b), method="bounded", options={"xatol": 1e-9 * b})
-        if -r.fun > best:
-            best, best_f = float(-r.fun), float(r.x)
+    best_i = int(np.argmax(s))
+    best, best_f = float(s[best_i]), float(f[best_i])
+    top = np.argsort(s)[-3:]
+    lo, hi = f[np.maximum(top - 1, 0)], f[np.minimum(top + 1, f.size - 1)]
+    rows = np.arange(top.size)
+    while np.any(hi - lo > rtol * np.abs(hi)):
+        x = np.linspace(lo, hi, ZOOM_POINTS, axis=1)
+        order = np.argsort(x, axis=None)  # increasing, as python-control's response sorts
+        v = np.empty(x.size)
+        v[order] = sigma(x.ravel()[order])
+        v = v.reshape(x.shape)
+        j = np.argmax(v, axis=1)
+        k = int(np.argmax(v[rows, j]))
+        if v[k, j[k]] > best:
+            best, best_f = float(v[k, j[k]]), float(x[k, j[k]])
+        lo = x[rows, np.maximum(j - 1, 0)]
+        hi = x[rows, np.minimum(j + 1, ZOOM_POINTS - 1)]
     return best, best_f
 
 

@@ -30,6 +30,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import expm
 
+from suspctl.evaluation.frequency import refined_peak
 from suspctl.vehicles.linear_plant import LinearPlant
 
 SUBSTEP = 1e-3
@@ -89,21 +90,6 @@ def _gains(Ad, Bd, M, theta: np.ndarray) -> np.ndarray:
     return np.sqrt(np.maximum(np.linalg.eigvalsh(H)[:, -1], 0.0))
 
 
-def _peak(Ad, Bd, M) -> tuple[float, float]:
-    from scipy.optimize import minimize_scalar  # on first use: 0.14 s to import
-
-    theta = np.geomspace(1e-5, np.pi, N_THETA)
-    g = _gains(Ad, Bd, M, theta)
-    best, best_theta = float(np.max(g)), float(theta[np.argmax(g)])
-    for i in np.argsort(g)[-3:]:
-        a, b = theta[max(i - 1, 0)], theta[min(i + 1, theta.size - 1)]
-        r = minimize_scalar(lambda t: -_gains(Ad, Bd, M, np.array([t]))[0], bounds=(a, b),
-                            method="bounded", options={"xatol": 1e-10})
-        if -r.fun > best:
-            best, best_theta = float(-r.fun), float(r.x)
-    return best, best_theta
-
-
 def lifted_gain(plant: LinearPlant, K: np.ndarray, h: float) -> dict:
     """The lower bound of the sampled loop's L2 gain w → z1 (module doc), at δ ≤ SUBSTEP
     and at twice that δ; inf if the loop is unstable."""
@@ -114,7 +100,8 @@ def lifted_gain(plant: LinearPlant, K: np.ndarray, h: float) -> dict:
         if np.max(np.abs(np.linalg.eigvals(Ad))) >= 1:
             return {**out, "lower_bound": float("inf"), "lower_bound_coarse": float("inf"),
                     "f_peak_hz": None}
-        out[key], theta = _peak(Ad, Bd, M)
+        out[key], theta = refined_peak(lambda t: _gains(Ad, Bd, M, t),
+                                      np.geomspace(1e-5, np.pi, N_THETA))
         if key == "lower_bound":
             out["f_peak_hz"] = theta / (2 * np.pi * h)
     return out
