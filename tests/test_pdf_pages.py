@@ -85,7 +85,7 @@ def _image():
 
     buf = io.BytesIO()
     Image.new("RGB", (400, 300), "white").save(buf, format="PNG")
-    img = pdf.Image(io.BytesIO(buf.getvalue()))
+    img = pdf.figure_image(buf.getvalue())
     img.drawWidth, img.drawHeight = 400.0, 300.0
     return img
 

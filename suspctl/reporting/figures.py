@@ -70,23 +70,33 @@ class _PlainLogScale(LogScale):
 
 register_scale(_PlainLogScale)
 
-_STYLE = {"figure.dpi": 110, "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
+_STYLE = {"figure.dpi": 110, "figure.facecolor": "white", "savefig.facecolor": "white",
+          "savefig.transparent": False, "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
           "lines.linewidth": 1.2, "legend.fontsize": 8, "svg.hashsalt": "suspctl"}
 
 
 def _png(fig, laid_out: bool = False) -> bytes:
-    """The figure's PNG, cropped to what it draws (``bbox_inches="tight"``), or, when
-    tight_layout has fitted it (``laid_out``, legends included: :func:`_legend_below`)
-    and its titles fit too (:func:`fits`), as it stands, which saves the cropping's two
-    layout passes over every axes (a report's figures: 14–35 % of their time)."""
-    buf = io.BytesIO()
-    crop = not (laid_out and fits(fig))
-    if not crop:  # tight_layout leaves a placeholder engine, for which savefig lays out again
-        fig.set_layout_engine(None)
-    fig.savefig(buf, format="png", metadata={"Software": None},
-                bbox_inches="tight" if crop else None)
+    """The figure's PNG, 8-bit RGB (the figure is opaque white, :data:`_STYLE`: its alpha
+    would hold nothing, and an RGB PNG goes into the PDF as it stands, :mod:`pdf_png`),
+    cropped to what it draws (``bbox_inches="tight"``), or, when tight_layout has fitted
+    it (``laid_out``, legends included: :func:`_legend_below`) and its titles fit too
+    (:func:`fits`), as it stands, which saves the cropping's two layout passes over every
+    axes (a report's figures: 14–35 % of their time)."""
+    from PIL import Image  # matplotlib's own PNG writer
+
+    if laid_out and fits(fig):
+        fig.set_layout_engine(None)  # tight_layout leaves a placeholder, which lays out again
+        fig.canvas.draw()
+        rgba = np.asarray(fig.canvas.buffer_rgba())
+    else:
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", bbox_inches="tight")
+        rgba = np.asarray(Image.open(buf))
+    dpi = fig.dpi
     plt.close(fig)
-    return buf.getvalue()
+    out = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(out, format="png", dpi=(dpi, dpi))
+    return out.getvalue()
 
 
 def fits(fig) -> bool:

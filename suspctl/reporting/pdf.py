@@ -2,10 +2,11 @@
 random IDs in the file), so the same document gives the same bytes. Table columns are as
 wide as their content needs (words are not broken where the page has room for them, and
 a long identifier breaks after its separators, never inside a name part);
-headings and captions stay on the page of what follows them; links are live. Images are
-written as binary zlib streams, not as ASCII85 text (reportlab's encoder is pure Python
-unless its optional rl_accel extension is installed: a second of a six-second report, and
-a fifth more bytes)."""
+headings and captions stay on the page of what follows them; links are live. A figure's
+RGB PNG goes in as its own image stream (:mod:`suspctl.reporting.pdf_png`); any other image
+as a binary zlib stream, not as ASCII85 text (reportlab's encoder is pure Python unless its
+optional rl_accel extension is installed: a second of a six-second report, and a fifth
+more bytes)."""
 
 from __future__ import annotations
 
@@ -22,11 +23,11 @@ from reportlab.lib.units import mm
 from reportlab.pdfbase import pdfmetrics
 from reportlab.pdfbase.ttfonts import TTFont
 from reportlab.pdfgen.canvas import Canvas
-from reportlab.platypus import (CondPageBreak, Flowable, Image, KeepTogether, ListFlowable,
-                                ListItem, Paragraph, SimpleDocTemplate, Spacer, Table,
-                                TableStyle)
+from reportlab.platypus import (CondPageBreak, Flowable, KeepTogether, ListFlowable, ListItem,
+                                Paragraph, SimpleDocTemplate, Spacer, Table, TableStyle)
 
 from suspctl.reporting import document as d
+from suspctl.reporting.pdf_png import figure_image
 
 _FONT = "DejaVuSans"
 _CELL_SIZE = 6.5
@@ -175,7 +176,7 @@ class _Figure(Flowable):
     (to SHRINK of its size at least) into the room left on a page rather than move to the
     next and leave this one mostly blank."""
 
-    def __init__(self, headings: list, image: Image, caption: Paragraph):
+    def __init__(self, headings: list, image: Flowable, caption: Paragraph):
         super().__init__()
         self.headings, self.image, self.caption = headings, image, caption
         self.full = (image.drawWidth, image.drawHeight)
@@ -278,7 +279,7 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
             start.setStyle(style)
             add(t, lead=[start])
         elif isinstance(b, d.Figure):
-            img = Image(io.BytesIO(folder[b.path]))
+            img = figure_image(folder[b.path])
             scale = min(width / img.imageWidth, 200 * mm / img.imageHeight)
             img.drawWidth, img.drawHeight = img.imageWidth * scale, img.imageHeight * scale
             story.append(_Figure(held, img, Paragraph(escape(b.caption), styles["Italic"])))
