@@ -13,6 +13,7 @@ from suspctl.evaluation.iso2631_comfort import scale_text
 from suspctl.reporting.document import Bullets, Document, Figure, Heading, Paragraph, Styled, Table
 from suspctl.reporting.folders import override_text
 from suspctl.reporting.measures import common_measures
+from suspctl.reporting.order import in_order
 from suspctl.reporting.quantities import quantity_text, quantity_unit
 from suspctl.reporting.settings import fmt, percent, result_rows, section_rows
 from suspctl.reporting.verdicts import COLOURS, counts, counts_text, verdict
@@ -192,7 +193,9 @@ def _pooled_tables(experiment, evaluation, metrics: dict, labels: dict[str, str]
 
 
 def _lmi_tables(evaluation, labels: dict[str, str]) -> list[Table]:
-    """Each LMI design's solve, and every block of its inequalities re-evaluated."""
+    """Each LMI design's solve, and every block of its inequalities re-evaluated, the blocks
+    in natural order (a cached design's come back sorted, a fresh one's as the LMIs list
+    them: the report must not depend on which)."""
     solved = {n: c for n, c in evaluation.controllers.items() if c.lmi is not None}
     if not solved:
         return []
@@ -201,7 +204,7 @@ def _lmi_tables(evaluation, labels: dict[str, str]) -> list[Table]:
                   for n, c in solved.items()],
                  "LMI solves: every inequality re-evaluated with numpy at the solution")]
     blocks = [[labels[n], block, f"{margin:.3g}", "yes" if margin < 0 else "no"]
-              for n, c in solved.items() for block, margin in (c.lmi.margins or {}).items()]
+              for n, c in solved.items() for block, margin in in_order(c.lmi.margins or {})]
     if blocks:
         out.append(Table(["controller", "LMI block", "λmax (original coordinates)", "holds (λmax < 0)"],
                          blocks, "The largest eigenvalue of each LMI block: below 0, it holds"))
