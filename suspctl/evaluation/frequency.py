@@ -78,12 +78,12 @@ two sample intervals about its highest, an eighth of itself."""
 def refined_peak(sigma: Callable[[np.ndarray], np.ndarray], f: np.ndarray,
                  rtol: float = 1e-9) -> tuple[float, float]:
     """The largest value of ``sigma`` (a function of an increasing array of points, σ̄
-    at frequencies or a gain at angles) on the increasing grid f, refined around its three highest grid
-    points: each bracket [f_{i−1}, f_{i+1}] is sampled at :data:`ZOOM_POINTS` points and
-    narrowed to the neighbours of its highest, the three in one call of ``sigma`` a round,
-    until each is narrower than ``rtol`` of where it lies: (peak, point). (SciPy's bounded
-    scalar search took one call a point, some 30 a bracket: three quarters of a norm's
-    time went to calling.)"""
+    at frequencies or a gain at angles) on the increasing grid f, refined around its three
+    highest grid points: each bracket [f_{i−1}, f_{i+1}] is sampled at :data:`ZOOM_POINTS`
+    points and narrowed to the neighbours of its highest, the three in one call of
+    ``sigma`` a round, until each is narrower than ``rtol`` of where it lies: (peak, point).
+    (SciPy's bounded scalar search took one call a point, some 30 a bracket: three
+    quarters of a norm's time went to calling.)"""
     s = sigma(f)
     best_i = int(np.argmax(s))
     best, best_f = float(s[best_i]), float(f[best_i])
