@@ -64,9 +64,7 @@ class _PngXObject(pdfdoc.PDFImageXObject):
 
     def __init__(self, name: str, png: RgbPng):
         super().__init__(name)
-        self.width, self.height = png.width, png.height
-        self.bitsPerComponent, self.colorSpace = 8, "DeviceRGB"
-        self._filters, self.streamContent, self.mask = ("FlateDecode",), png.idat, None
+        self.width, self.height, self.streamContent = png.width, png.height, png.idat
 
     def format(self, document):
         stream = pdfdoc.PDFStream(content=self.streamContent)
