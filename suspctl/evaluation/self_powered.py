@@ -49,6 +49,7 @@ from enum import Enum
 import numpy as np
 from scipy.linalg import solve_continuous_lyapunov
 
+from suspctl import conic
 from suspctl.errors import SuspctlError
 from suspctl.controllers.closed_loop import ClosedLoop, close_loop
 from suspctl.controllers.linear import LinearController
@@ -243,7 +244,7 @@ def power_balance_bound(plant: LinearPlant, force: str = "force") -> float:
     lyap = plant.A.T @ M + M @ plant.A
     problem = cp.Problem(cp.Minimize(cp.trace(plant.Bw.T @ M @ plant.Bw)),
                          [M >> 0, 0.5 * (lyap + lyap.T) << 0, M @ plant.B == c_v.T])
-    problem.solve(solver="CLARABEL")
+    conic.solve(problem, "CLARABEL")
     if problem.status != cp.OPTIMAL:
         raise SuspctlError(f"the power-balance bound's semidefinite program ended "
                            f"{problem.status}")

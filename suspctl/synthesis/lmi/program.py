@@ -32,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from suspctl import conic
 from suspctl.synthesis.lmi import lazy_cvxpy as cp
 
 EPS = 1e-9
@@ -119,7 +120,7 @@ class LmiProgram:
                     first = cp.Problem(cp.Minimize(objective), self.constraints)
                     if self.keep:
                         self._kept["first"] = first
-                first.solve(solver=solver)
+                conic.solve(first, solver)
             except cp.error.SolverError as e:
                 return Outcome("solver_failed", None, solver, time.perf_counter() - start,
                                str(e))
@@ -245,7 +246,7 @@ class LmiProgram:
             self._kept["centre"] = (problem, t, bound)
         problem, t, bound = self._kept["centre"]
         bound.value = best * (1 + backoff)
-        problem.solve(solver=solver)
+        conic.solve(problem, solver)
         return problem, t
 
     def margins(self) -> dict[str, float]:

@@ -62,6 +62,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, field_validator, model_validator
 
+from suspctl import conic
 from suspctl.section import Name, Positive
 from suspctl.limits import Limits
 from suspctl.controllers.linear import LinearController
@@ -162,7 +163,7 @@ def _bisect(prog: LmiProgram, g: cp.Variable, failed: Outcome) -> Outcome:
     def certified(gamma: float) -> bool:
         G.value = gamma**2
         try:
-            problem.solve(solver=failed.solver)
+            conic.solve(problem, failed.solver)
         except cp.error.SolverError:
             return False
         return problem.status in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) and t.value > 0
