@@ -8,10 +8,16 @@ The stages are plain functions; each takes an experiment file path (or a loaded
     evaluation = evaluate(exp)
     folder = report(exp, out="reports/heavier")
 
-The names are resolved on first use (PEP 562), so ``import suspctl`` imports nothing heavy.
+The names are resolved on first use (PEP 562), so ``import suspctl`` imports nothing heavy;
+it sets the linear algebra's thread pools to one thread unless the environment says
+otherwise (:mod:`suspctl.threads`).
 """
 
 from importlib import import_module
+
+from suspctl.threads import one_thread_by_default
+
+one_thread_by_default()  # before anything loads numpy
 
 _API = {
     "Experiment": "suspctl.config.schema",

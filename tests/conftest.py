@@ -1,14 +1,12 @@
-"""Shared fixtures: a small, fast experiment file and an isolated cache per test. The
-linear algebra runs on one thread (unless the environment says otherwise): the tests'
-matrices are small, and a BLAS thread pool only spins on a shared machine."""
+"""Shared fixtures: a small, fast experiment file and an isolated cache per test. suspctl
+is imported first, so that the linear algebra runs on one thread as on the command line
+(suspctl/threads.py) whatever a test imports."""
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
+import suspctl  # noqa: F401 (first: it sets the thread pools before numpy is imported)
 
-for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_threads, "1")  # before numpy is imported; workers inherit it
+from pathlib import Path
 
 import pytest
 import yaml

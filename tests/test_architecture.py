@@ -18,7 +18,7 @@ PACKAGE = REPO / "suspctl"
 
 LAYERS = [
     {"errors", "tree", "section", "limits", "serial", "fingerprint", "registry", "artifacts",
-     "cache", "kernels", "conic"},
+     "cache", "kernels", "conic", "threads"},
     {"roads"},
     {"vehicles"},
     {"controllers"},
