@@ -5,12 +5,13 @@ passes the solver's OPTIONS.
 Clarabel runs on one thread, so that a design is the same on every machine. On its
 default it splits its work over a pool of a thread per core, and the order of the
 floating-point sums, hence the iterates, follows the pool's size: Sect. 3.2's Σ1, whose
-optimum lies at infinity, gave different gains on pools of 1, 2, 4 and 8 threads (178 of
-its golden quantities moved by up to 1.6 % on 8), however few threads the solve itself
-was allowed. Its pool takes its size from RAYON_NUM_THREADS when it first starts, which
-importing this module sets to 1, before any solve. One thread is also the cheaper: one
-centring solve of Σ1 (PSD cones of order 25, 36, 16, 9, 9, 8) took 0.93–1.0 s of CPU on
-the default on the two-core machine and 0.53 s on one thread, in less wall time too.
+optimum lies at infinity, moved in 178 of its golden quantities, by up to 1.6 %, on a pool
+of 8 threads, and one centring solve of it gave four different results on pools of 1, 2, 4
+and 8 even with the solve itself held to one thread (``max_threads``). The pool takes its
+size from RAYON_NUM_THREADS when it first starts, which importing this module sets to 1,
+before any solve. One thread is also the cheaper: that centring solve (PSD cones of order
+25, 36, 16, 9, 9, 8) took 0.93–1.0 s of CPU on the default on the two-core machine and
+0.53 s on one thread, in less wall time too.
 """
 
 from __future__ import annotations
