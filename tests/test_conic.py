@@ -14,8 +14,8 @@ from conftest import REPO
 
 def _solution() -> np.ndarray:
     """Maximise t with nI + Σ xᵢFᵢ − tI ⪰ 0 on six PSD cones of the orders of Sect. 3.2's
-    Σ1 centring problem, |xᵢ| ≤ 1: on its default pool of 1, 2 or 8 threads Clarabel
-    returns three different last bits."""
+    Σ1 centring problem, |xᵢ| ≤ 1: on its default pool Clarabel returns other last bits
+    with 8 threads than with 1."""
     from suspctl import conic
     from suspctl.synthesis.lmi import lazy_cvxpy as cp
 
