@@ -2,7 +2,10 @@
 
 The tree is stored as an ``.npz`` archive (the arrays, exactly, with their shapes and
 dtypes) plus the tree's JSON with each array replaced by a reference. Nothing is
-pickled, so reading a cache entry never executes code.
+pickled, so reading a cache entry never executes code. Mappings keep their order (an
+experiment's controllers, a sweep's points), so an artifact read from the cache is the
+one its stage returned, and a report drawn from cache entries is the report drawn from
+fresh ones.
 """
 
 from __future__ import annotations
@@ -32,7 +35,7 @@ def to_bytes(tree: Any) -> bytes:
             return node.item()
         return node
 
-    meta = json.dumps(encode(tree), sort_keys=True, allow_nan=True).encode()
+    meta = json.dumps(encode(tree), allow_nan=True).encode()
     buffer = io.BytesIO()
     np.savez(buffer, **{_TREE: np.frombuffer(meta, dtype=np.uint8)}, **arrays)
     return buffer.getvalue()

@@ -108,7 +108,11 @@ def _strip_date(data: bytes) -> bytes:
 
 
 def test_reports_are_deterministic_apart_from_the_date(small_file, tmp_path):
+    """Also when one is drawn from the cache entries of its stages (``evaluate``, then
+    ``run``) and the other with them: the store keeps the controllers' order (passive,
+    then active, against the alphabet), so their colours and rows do not change."""
     _run("run", str(small_file), "--out", "a", "--cache-dir", str(tmp_path / "c1"))
+    _run("evaluate", str(small_file), "--cache-dir", str(tmp_path / "c2"))
     _run("run", str(small_file), "--out", "b", "--cache-dir", str(tmp_path / "c2"))
     files = sorted(p.relative_to("a") for p in Path("a").rglob("*") if p.is_file())
     assert files == sorted(p.relative_to("b") for p in Path("b").rglob("*") if p.is_file())

@@ -249,7 +249,7 @@ def test_the_sweep_tables_count_each_points_checks_and_leave_variants_to_the_csv
 
 
 def test_a_stored_study_keeps_its_points_in_the_sweeps_order():
-    """The store sorts mapping keys; the study read back lists λ̄ = 32 before 128."""
+    """The store keeps a mapping's order: the study read back lists λ̄ = 32 before 128."""
     from suspctl import serial
     from suspctl.artifacts.study import Study
 
@@ -257,5 +257,4 @@ def test_a_stored_study_keeps_its_points_in_the_sweeps_order():
     sweep = {"grid": "product", "parameters": [{"name": "lbar", "values": values}],
              "points": {f"lbar={v}": {"values": {"lbar": v}} for v in values}}
     stored = serial.from_bytes(serial.to_bytes(Study(sweep=sweep).to_tree()))
-    assert list(stored["sweep"]["points"]) == ["lbar=128", "lbar=144", "lbar=32", "lbar=64"]
     assert list(Study.from_tree(stored).sweep["points"]) == [f"lbar={v}" for v in values]

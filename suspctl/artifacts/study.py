@@ -47,18 +47,6 @@ class Study(Record):
         return {k: v for k, v in (("sweep", self.sweep), ("monte_carlo", self.monte_carlo))
                 if v}
 
-    @classmethod
-    def from_tree(cls, tree: dict) -> "Study":
-        """As stored; the sweep's points back in the sweep's order (the store sorts the
-        keys of a mapping, which would put λ̄ = 128 before 32)."""
-        study = super().from_tree(tree)
-        if study.sweep:
-            params = study.sweep["parameters"]
-            rank = lambda item: tuple(p["values"].index(item[1]["values"][p["name"]])  # noqa: E731
-                                      for p in params)
-            study.sweep["points"] = dict(sorted(study.sweep["points"].items(), key=rank))
-        return study
-
 
 def achieved(controller: dict) -> float | None:
     """The achieved value of the norm a sweep point's γ bounds (its certificate's
