@@ -30,3 +30,39 @@ def test_a_long_record_is_drawn_through_its_envelope_with_exact_peaks():
     assert te[0] == t[0] and te[-1] == t[-1]
     short = t[:2 * ENVELOPE_BINS]
     assert _envelope(short, np.sin(short))[0] is short
+
+
+def test_axes_build_only_the_ticks_within_their_view_and_draw_the_same():
+    """matplotlib's locators give ticks beyond each end of the view (a decade each way,
+    with its minor ticks, on a log axis) and it builds a tick for each; the report's
+    scales give only those within the view, and the ticks drawn are matplotlib's own."""
+    from matplotlib.ticker import AutoLocator, LogLocator
+
+    def draw(own):
+        fig, (lin, log) = plt.subplots(1, 2)
+        lin.plot([0.13, 0.87], [-3.1, 7.7])
+        log.loglog(np.geomspace(0.3, 70, 50), np.geomspace(2e-3, 5, 50))
+        if not own:
+            lin.xaxis.set_major_locator(AutoLocator())
+            lin.yaxis.set_major_locator(AutoLocator())
+            for axis in (log.xaxis, log.yaxis):
+                axis.set_major_locator(LogLocator())
+                axis.set_minor_locator(LogLocator(subs="auto"))
+        fig.canvas.draw()
+        out = []
+        for ax in (lin, log):
+            for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
+                f = np.log10 if scale == "log" else (lambda x: x)
+                lo, hi = sorted(f(np.asarray(axis.get_view_interval())))
+                locs = f(np.concatenate([axis.get_majorticklocs(), axis.get_minorticklocs()]))
+                inside = (locs >= lo - 1e-9 * (hi - lo)) & (locs <= hi + 1e-9 * (hi - lo))
+                labels = [(t.get_position(), t.get_text()) for t in axis.get_ticklabels()
+                          if lo <= f(t.get_position()[axis.axis_name == "y"]) <= hi]
+                out.append((bool(inside.all()), labels))
+        plt.close(fig)
+        return out
+
+    ours, matplotlibs = draw(True), draw(False)
+    assert all(inside for inside, _ in ours)
+    assert not all(inside for inside, _ in matplotlibs)  # the case: it gives more
+    assert [labels for _, labels in ours] == [labels for _, labels in matplotlibs]

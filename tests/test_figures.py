@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from suspctl.reporting import figures
+from suspctl.reporting.figures import plt
 from suspctl.vehicles.signals import Kind, Signal
 
 N_CONTROLLERS = 13
@@ -34,13 +35,12 @@ def drawn(monkeypatch):
         fig.uncropped = laid_out and figures.fits(fig)  # as _png decides
         if fig.uncropped:
             _inside(fig)
+        _labels_clear_ticks(fig)  # here, in the figure's style: its ticks depend on it
         kept.append(fig)
         return b""
 
     monkeypatch.setattr(figures, "_png", keep)
     yield kept
-    import matplotlib.pyplot as plt
-
     for fig in kept:
         plt.close(fig)
 
@@ -53,6 +53,37 @@ def _inside(fig):
     assert drawn.x0 >= -slack and drawn.y0 >= -slack, "something drawn beyond the figure"
     assert drawn.x1 <= size[0] + slack and drawn.y1 <= size[1] + slack, \
         "something drawn beyond the figure"
+
+
+def _labels_clear_ticks(fig):
+    """No y label covers a tick label of its axes."""
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        if ax.get_ylabel():
+            label = ax.yaxis.label.get_window_extent(renderer)
+            assert not any(label.overlaps(t.get_window_extent(renderer))
+                           for t in ax.get_yticklabels() if t.get_text()), \
+                f"the y label {ax.get_ylabel()!r} covers a tick label"
+
+
+def test_a_layout_that_changes_the_ticks_is_done_again():
+    """Panels that the layout makes taller take finer steps (0.00, 0.05, 0.10 become
+    −0.025, 0.000, …, 0.100): one tight_layout leaves their wider labels and the y labels
+    beyond them too little room, and they reach beyond the figure's edge."""
+    def panels(lay_out):
+        with plt.rc_context(figures._STYLE):
+            fig, grid = plt.subplots(4, 2, sharex=True, figsize=(9.9, 7.6))
+            for ax in grid.flat:
+                ax.plot([0, 5], [0.1003, -0.0257])
+                ax.set_ylabel("zc (m)")
+            lay_out(fig)
+            fig.canvas.draw()
+            left = fig.get_tightbbox(fig.canvas.get_renderer()).x0
+        plt.close(fig)
+        return left
+
+    assert panels(lambda fig: fig.tight_layout()) < 0  # the case: one pass is not enough
+    assert panels(figures._tight_layout) >= 0
 
 
 def _legends(fig):
@@ -268,3 +299,4 @@ def test_a_frequency_response_apart_in_the_band_zoom_does_not_lie_on_another(dra
     (fig,) = drawn
     texts = [t.get_text() for lg in _legends(fig) for t in lg.get_texts()]
     assert texts == ["controller c0", "controller c1"]
+

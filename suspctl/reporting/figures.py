@@ -21,54 +21,18 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
-from matplotlib.scale import LogScale, register_scale  # noqa: E402
-from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 import numpy as np  # noqa: E402
 
 from suspctl.evaluation.iso2631 import wk_response  # noqa: E402
+from suspctl.reporting import ticks  # noqa: E402
 from suspctl.reporting.coincidence import references  # noqa: E402
 from suspctl.vehicles.signals import Kind, Signal, as_ratios  # noqa: E402
 
 if TYPE_CHECKING:
     from suspctl.reporting.metric_plots import ResolvedPlot
 
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
-
-class _PlainLogFormatter(LogFormatterSciNotation):
-    """The labels of matplotlib's log axes ("10⁻²", "2×10⁻¹") in plain text with
-    superscript digits, not mathtext: each distinct mathtext label costs a parse of about
-    20 ms, and a report draws hundreds of them."""
-
-    def __call__(self, x, pos=None):
-        if not super().__call__(x, pos):  # the ticks the formatter leaves unlabelled
-            return ""
-        fx = np.log(abs(x)) / np.log(self._base)
-        exponent = int(np.floor(fx + 1e-10))
-        coeff = round(self._base ** (fx - exponent), 10)
-        if abs(fx) < plt.rcParams["axes.formatter.min_exponent"]:
-            return f"{x:g}"
-        power = f"{self._base:g}{str(exponent).translate(_SUPERSCRIPT)}"
-        return power if coeff == 1 else f"{coeff:g}×{power}"
-
-
-class _PlainLogScale(LogScale):
-    """matplotlib's "log" scale with :class:`_PlainLogFormatter` labels."""
-
-    def __init__(self, *_, base=10, subs=None, nonpositive="clip"):
-        # No parameter named "axis": matplotlib ≥ 3.11 then passes none (it deprecates
-        # scales that take one), while older versions pass it positionally.
-        super().__init__(None, base=base, subs=subs, nonpositive=nonpositive)
-
-    def set_default_locators_and_formatters(self, axis):
-        super().set_default_locators_and_formatters(axis)
-        axis.set_major_formatter(_PlainLogFormatter(self.base))
-        axis.set_minor_formatter(_PlainLogFormatter(self.base,
-                                                    labelOnlyBase=self.subs is not None))
-
-
-register_scale(_PlainLogScale)
+ticks.register()
 
 _STYLE = {"figure.dpi": 110, "figure.facecolor": "white", "savefig.facecolor": "white",
           "savefig.transparent": False, "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
@@ -207,6 +171,20 @@ LEGEND_GAP = 0.1
 :func:`_png` leaves."""
 
 
+def _tight_layout(fig) -> None:
+    """``fig.tight_layout()``, and once more where the layout changed the y ticks of an
+    axes so that their labels reach further left than before: an axes' height decides
+    its ticks (0.00, 0.05, 0.10 in a short panel; −0.025, 0.000, …, 0.100 once taller),
+    and tight_layout, which measures the axes as it finds them, would leave too little
+    room for the wider labels and the y label beyond them."""
+    renderer = fig.canvas.get_renderer()
+    reach = [_tick_label_width(ax, renderer) for ax in fig.axes]
+    fig.tight_layout()
+    if any(_tick_label_width(ax, renderer) > before + 0.5
+           for ax, before in zip(fig.axes, reach)):
+        fig.tight_layout()
+
+
 def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
     """The legend under the figure's axes, outside every one, in up to ``columns``
     columns, fewer where their labels would be wider than the figure (which widens
@@ -216,7 +194,7 @@ def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
     if handles is None:
         handles, labels = ax.get_legend_handles_labels()
     if not handles:
-        fig.tight_layout()
+        _tight_layout(fig)
         return
     renderer = fig.canvas.get_renderer()
     width, height = fig.get_size_inches()
@@ -228,7 +206,7 @@ def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
             break
         legend.remove()
     fig.set_size_inches(max(width, box.width / fig.dpi + 2 * LEGEND_GAP), height)
-    fig.tight_layout()
+    _tight_layout(fig)
     # The legend's height added under the axes, which keep their sizes and gaps: one
     # layout pass, where tight_layout(rect=...) takes two.
     below = box.height / fig.dpi + LEGEND_GAP
@@ -270,13 +248,26 @@ def _layout(panels: list[list[str]], controllers: list[str]
     return [(chunks[0], panels[:half]), (chunks[0], panels[half:])], True
 
 
+GRID_TOP, GRID_BOTTOM = 0.35, 0.55
+"""The margins (inches) above and below a figure of stacked panels before it is laid out,
+about where tight_layout puts them, so that its panels have about their final heights
+when it measures them (:func:`_tight_layout`)."""
+
+GRID_HSPACE = 0.12
+"""The gap between stacked panels before the layout (a fraction of their height), about
+where tight_layout puts it."""
+
+
 def _grid(layout: list[tuple[list[str], list]], split: bool) -> tuple:
     """A figure of stacked panels sharing the time axis, one column per entry of
     ``layout`` (:func:`_layout`), and each column's axes (the shorter column of a split
     without the rest), its last with the time ticks and label."""
     rows = max(len(panels) for _, panels in layout)
+    height = 1.9 * rows
     fig, grid = plt.subplots(rows, len(layout), sharex=True, sharey=False if split else "row",
-                             figsize=(7 * len(layout) ** 0.5, 1.9 * rows), squeeze=False)
+                             figsize=(7 * len(layout) ** 0.5, height), squeeze=False)
+    fig.subplots_adjust(top=1 - GRID_TOP / height, bottom=GRID_BOTTOM / height,
+                        hspace=GRID_HSPACE)
     columns = []
     for col, (_, panels) in enumerate(layout):
         for ax in grid[len(panels):, col]:
@@ -299,7 +290,11 @@ def _title(fig, columns: list, split: bool, title: str) -> None:
 def _align(fig, columns: list, split: bool) -> None:
     """Each column's y labels one distance left of its axes, beyond the widest tick labels
     of the column: what ``fig.align_ylabels`` does, but measured once here instead of at
-    every layout pass and draw, where it lays out the ticks of every sibling axes."""
+    every layout pass and draw, where it lays out the ticks of every sibling axes. Called
+    once the figure is laid out (:func:`_tight_layout`), when the axes have their final
+    sizes and so their final ticks; the layout, fitting each y label where matplotlib
+    puts it, beyond its own axes' tick labels, has left the room the column's widest
+    needs."""
     renderer = fig.canvas.get_renderer()
     for axes in (columns if split else columns[:1]):
         widest = max(_tick_label_width(ax, renderer) for ax in axes)
@@ -350,8 +345,8 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                                   fontsize=8)
         if len(layout) == 1 or split:
             _title(fig, columns, split, title)
-        _align(fig, columns, split)
         _legend_below(columns[0][-1], list(handles.values()), [labels[c] for c in handles])
+        _align(fig, columns, split)
         return _png(fig, laid_out=True)
 
 
@@ -422,9 +417,9 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
             if len(names) > 1:
                 _corner_legend(ax, [meta[n].label for n in names])
         _title(fig, columns, split, title)
-        _align(fig, columns, split)
         _legend_below(columns[0][-1], list(handles.values()),
                       [f"{labels[c]} − {labels[ref]}" for c, ref in handles], columns=1)
+        _align(fig, columns, split)
         return _png(fig, laid_out=True)
 
 
@@ -442,8 +437,8 @@ def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict
                     ax.plot(*_envelope(t, by_name[name]), color=f"C{i}", label=labels[c])
             ax.set_ylabel(name)
         _title(fig, columns, split, title)
-        _align(fig, columns, split)
         _legend_below(columns[0][-1], *columns[0][0].get_legend_handles_labels())
+        _align(fig, columns, split)
         return _png(fig, laid_out=True)
 
 

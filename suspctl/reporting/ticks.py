@@ -1,0 +1,102 @@
+"""The ticks of the report's axes: matplotlib's own "linear" and "log" scales, with
+two changes that leave every figure's pixels as they were and make it cheaper to draw.
+
+- Their locators give only the ticks within the axis' view. matplotlib's locators give
+  one or more beyond each end (a decade each side, with its minor ticks, on a log axis),
+  and matplotlib builds a tick (three lines and two texts) for every one of them, then
+  draws only those within the view: about a quarter of the ticks of a report's figures,
+  and the largest single cost of drawing them.
+- Log axes label in plain text with superscript digits ("10⁻²", "2×10⁻¹"), not mathtext:
+  each distinct mathtext label costs a parse of about 20 ms, and a report draws hundreds.
+
+:func:`register` puts both scales in matplotlib's place for this process (the report
+stage's, which imports matplotlib for its figures alone).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib import rcParams
+from matplotlib.scale import LinearScale, LogScale, register_scale
+from matplotlib.ticker import AutoLocator, LogFormatterSciNotation, LogLocator
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+SLACK = 1e-6
+"""How far (a fraction of the view, in the scale's coordinates) a tick may lie beyond the
+view and be kept: wider than matplotlib's own test of what it draws (1e-10), so every tick
+it would draw is kept."""
+
+
+class _InView:
+    """A locator's ticks within its axis' view (:data:`SLACK`)."""
+
+    def __call__(self):
+        locs = np.asarray(super().__call__(), dtype=float)
+        if locs.size == 0:
+            return locs
+        transform = self.axis.get_transform()
+        lo, hi = sorted(transform.transform(np.asarray(self.axis.get_view_interval())))
+        slack = SLACK * (hi - lo)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            at = transform.transform(locs)
+        return locs[(at >= lo - slack) & (at <= hi + slack)]
+
+
+class _InViewAutoLocator(_InView, AutoLocator):
+    """matplotlib's AutoLocator, its ticks within the view."""
+
+
+class _InViewLogLocator(_InView, LogLocator):
+    """matplotlib's LogLocator, its ticks within the view."""
+
+
+class _PlainLogFormatter(LogFormatterSciNotation):
+    """The labels of matplotlib's log axes ("10⁻²", "2×10⁻¹") in plain text with
+    superscript digits, not mathtext."""
+
+    def __call__(self, x, pos=None):
+        if not super().__call__(x, pos):  # the ticks the formatter leaves unlabelled
+            return ""
+        fx = np.log(abs(x)) / np.log(self._base)
+        exponent = int(np.floor(fx + 1e-10))
+        coeff = round(self._base ** (fx - exponent), 10)
+        if abs(fx) < rcParams["axes.formatter.min_exponent"]:
+            return f"{x:g}"
+        power = f"{self._base:g}{str(exponent).translate(_SUPERSCRIPT)}"
+        return power if coeff == 1 else f"{coeff:g}×{power}"
+
+
+# No parameter named "axis" in the scales' constructors: matplotlib ≥ 3.11 then passes
+# none (it deprecates scales that take one), while older versions pass it positionally.
+
+class _LinearScale(LinearScale):
+    """matplotlib's "linear" scale, its major ticks within the view."""
+
+    def __init__(self, *_):
+        super().__init__(None)
+
+    def set_default_locators_and_formatters(self, axis):
+        super().set_default_locators_and_formatters(axis)
+        axis.set_major_locator(_InViewAutoLocator())
+
+
+class _LogScale(LogScale):
+    """matplotlib's "log" scale, its ticks within the view and labelled by
+    :class:`_PlainLogFormatter`."""
+
+    def __init__(self, *_, base=10, subs=None, nonpositive="clip"):
+        super().__init__(None, base=base, subs=subs, nonpositive=nonpositive)
+
+    def set_default_locators_and_formatters(self, axis):
+        axis.set_major_locator(_InViewLogLocator(self.base))
+        axis.set_major_formatter(_PlainLogFormatter(self.base))
+        axis.set_minor_locator(_InViewLogLocator(self.base, self.subs))
+        axis.set_minor_formatter(_PlainLogFormatter(self.base,
+                                                    labelOnlyBase=self.subs is not None))
+
+
+def register() -> None:
+    """The two scales in place of matplotlib's "linear" and "log"."""
+    register_scale(_LinearScale)
+    register_scale(_LogScale)
