@@ -84,11 +84,21 @@ def _details(experiment, evaluation, labels: dict[str, str]) -> list[Table]:
     for name, by_key in evaluation.runs.items():
         for key, run in by_key.items():
             extra = {k: v for k, v in run.items() if k not in evaluation.signals
-                     and k not in ("windows", "traces") and isinstance(v, dict)}
-            if extra:
-                tables.append(Table(["quantity", "value", "unit"], result_rows(extra),
+                     and k not in ("windows", "traces", "step_check") and isinstance(v, dict)}
+            rows = result_rows(extra)
+            if "step_check" in run:
+                rows.append(_step_check_row(run["step_check"], evaluation.signals))
+            if rows:
+                tables.append(Table(["quantity", "value", "unit"], rows,
                                     f"{labels[name]}, input '{key}'"))
     return tables
+
+
+def _step_check_row(check: dict, signals: dict) -> list[str]:
+    """The half-step check (simulation.step_check) in words: how far the RMS of the signal
+    it moved most moved when dt was halved, in per cent, and which signal that is."""
+    return [f"half-step check: the largest change of an RMS when dt is halved "
+            f"({signals[check['signal']].label})", fmt(100 * check["change"]), "%"]
 
 
 def _spread(s: dict) -> str:
