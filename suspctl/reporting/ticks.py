@@ -1,11 +1,12 @@
 """The ticks of the report's axes: matplotlib's own "linear" and "log" scales, with
-two changes that leave every figure's pixels as they were and make it cheaper to draw.
+two changes that leave the ticks drawn as they were and make them cheaper to draw.
 
 - Their locators give only the ticks within the axis' view. matplotlib's locators give
   one or more beyond each end (a decade each side, with its minor ticks, on a log axis),
   and matplotlib builds a tick (three lines and two texts) for every one of them, then
-  draws only those within the view: about a quarter of the ticks of a report's figures,
-  and the largest single cost of drawing them.
+  draws only those within the view: a quarter to a third of the positions located for a
+  report's figures, where building ticks took about a sixth of drawing them. (A tick
+  label measured by its axis, as ``figures._align`` does, is then one that is drawn.)
 - Log axes label in plain text with superscript digits ("10⁻²", "2×10⁻¹"), not mathtext:
   each distinct mathtext label costs a parse of about 20 ms, and a report draws hundreds.
 
@@ -33,8 +34,6 @@ class _InView:
 
     def __call__(self):
         locs = np.asarray(super().__call__(), dtype=float)
-        if locs.size == 0:
-            return locs
         transform = self.axis.get_transform()
         lo, hi = sorted(transform.transform(np.asarray(self.axis.get_view_interval())))
         slack = SLACK * (hi - lo)
