@@ -12,6 +12,7 @@ from suspctl.actuators.capabilities import LoopCertificate, LoopMetrics
 from suspctl.evaluation.iso2631_comfort import scale_text
 from suspctl.reporting.document import Bullets, Document, Figure, Heading, Paragraph, Styled, Table
 from suspctl.reporting.folders import override_text
+from suspctl.reporting.lmi_blocks import block_name
 from suspctl.reporting.measures import common_measures
 from suspctl.reporting.order import in_order
 from suspctl.reporting.quantities import quantity_text, quantity_unit
@@ -202,10 +203,11 @@ def _pooled_tables(experiment, evaluation, metrics: dict, labels: dict[str, str]
             for group, by_controller in evaluation.pooled.items()]
 
 
-def _lmi_tables(evaluation, labels: dict[str, str]) -> list[Table]:
+def _lmi_tables(evaluation, labels: dict[str, str], units: dict[str, str]) -> list[Table]:
     """Each LMI design's solve, and every block of its inequalities re-evaluated, the blocks
-    in natural order (a cached design's come back sorted, a fresh one's as the LMIs list
-    them: the report must not depend on which)."""
+    in natural order of their keys (a cached design's come back sorted, a fresh one's as
+    the LMIs list them: the report must not depend on which), named in words
+    (:func:`block_name`, the vehicle parameters' ``units``)."""
     solved = {n: c for n, c in evaluation.controllers.items() if c.lmi is not None}
     if not solved:
         return []
@@ -213,7 +215,8 @@ def _lmi_tables(evaluation, labels: dict[str, str]) -> list[Table]:
                  [[labels[n], c.lmi.solver, c.lmi.message or "—", fmt(c.lmi.holds)]
                   for n, c in solved.items()],
                  "LMI solves: every inequality re-evaluated with numpy at the solution")]
-    blocks = [[labels[n], block, f"{margin:.3g}", "yes" if margin < 0 else "no"]
+    blocks = [[labels[n], block_name(block, units), f"{margin:.3g}",
+               "yes" if margin < 0 else "no"]
               for n, c in solved.items() for block, margin in in_order(c.lmi.margins or {})]
     if blocks:
         out.append(Table(["controller", "LMI block", "λmax (original coordinates)", "holds (λmax < 0)"],
@@ -296,7 +299,8 @@ def experiment_document(experiment, evaluation, metrics: dict,
                    for s, r in (c.certificate.simulated_peak_ratios or {}).items()],
                   "Constraint ratios seen in simulation (below 1: constraint met)"))
 
-    appendix = _lmi_tables(evaluation, labels) + [
+    units = {p.name: p.metadata["unit"] for p in parameters(e.vehicle.vehicle)}
+    appendix = _lmi_tables(evaluation, labels, units) + [
         Table(t.header, [[fmt(x) for x in row] for row in t.rows], f"{labels[n]}: {t.caption}")
         for n, c in evaluation.controllers.items() for t in c.tables]
     details = _details(e, evaluation, labels)
