@@ -15,12 +15,18 @@ def test_of_proportional_signals_the_first_in_the_run_is_named_whatever_the_roun
     assert most_changed(changes) == ("stroke_rl", 3e-5)
 
 
-def test_the_report_gives_the_check_in_words_with_the_signals_label_and_per_cent():
+def test_the_report_gives_each_runs_check_in_one_table_with_the_signals_label_and_per_cent():
+    from types import SimpleNamespace
+
     from suspctl.artifacts.evaluation import SignalInfo
-    from suspctl.reporting.content import _step_check_row
+    from suspctl.reporting.content import _details, _step_check_table
 
     signals = {"tire_load_rl": SignalInfo("Ftrl", "N", "tire_load", 3000.0)}
-    quantity, value, unit = _step_check_row({"signal": "tire_load_rl", "change": 1.948e-05},
-                                            signals)
-    assert "dt is halved" in quantity and "(Ftrl)" in quantity and "tire_load" not in quantity
-    assert (value, unit) == ("0.001948", "%")
+    runs = {"passive": {"bump": {"step_check": {"signal": "tire_load_rl", "change": 1.948e-05}},
+                        "sine": {}}}
+    evaluation = SimpleNamespace(signals=signals, runs=runs, controllers={})
+    experiment = SimpleNamespace(controllers={})
+    [table] = _step_check_table(evaluation, {"passive": "Passive"})
+    assert table.rows == [["Passive", "bump", "Ftrl", "0.001948"]]
+    assert "(%)" in table.header[-1]
+    assert _details(experiment, evaluation, {"passive": "Passive"}) == []  # no actuator

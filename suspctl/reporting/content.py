@@ -69,7 +69,7 @@ def _inputs_table(experiment) -> Table:
 def _details(experiment, evaluation, labels: dict[str, str]) -> list[Table]:
     """Tables of what actuators add (each declares it by a capability): loop certificates
     (the sampled, the delayed loop), loop metrics (the self-powered criterion) and per-run
-    accounts (time limited, energy)."""
+    accounts (peak forces, time limited, energy)."""
     tables = []
     for name, result in evaluation.controllers.items():
         for a in experiment.controllers[name].actuator:
@@ -86,20 +86,24 @@ def _details(experiment, evaluation, labels: dict[str, str]) -> list[Table]:
         for key, run in by_key.items():
             extra = {k: v for k, v in run.items() if k not in evaluation.signals
                      and k not in ("windows", "traces", "step_check") and isinstance(v, dict)}
-            rows = result_rows(extra)
-            if "step_check" in run:
-                rows.append(_step_check_row(run["step_check"], evaluation.signals))
-            if rows:
-                tables.append(Table(["quantity", "value", "unit"], rows,
+            if extra:
+                tables.append(Table(["quantity", "value", "unit"], result_rows(extra),
                                     f"{labels[name]}, input '{key}'"))
     return tables
 
 
-def _step_check_row(check: dict, signals: dict) -> list[str]:
-    """The half-step check (simulation.step_check) in words: how far the RMS of the signal
-    it moved most moved when dt was halved, in per cent, and which signal that is."""
-    return [f"half-step check: the largest change of an RMS when dt is halved "
-            f"({signals[check['signal']].label})", fmt(100 * check["change"]), "%"]
+def _step_check_table(evaluation, labels: dict[str, str]) -> list[Table]:
+    """The half-step check (simulation.step_check) of every run that had one, one row a
+    run: the signal whose RMS moved most when dt was halved, and by how much (per cent)."""
+    rows = [[labels[name], key, evaluation.signals[run["step_check"]["signal"]].label,
+             fmt(100 * run["step_check"]["change"])]
+            for name, by_key in evaluation.runs.items() for key, run in by_key.items()
+            if "step_check" in run]
+    if not rows:
+        return []
+    return [Table(["controller", "input", "signal whose RMS moved most",
+                   "its change when dt is halved (%)"], rows,
+                  "Half-step check: each run simulated again with half the step")]
 
 
 def _spread(s: dict) -> str:
@@ -306,6 +310,9 @@ def experiment_document(experiment, evaluation, metrics: dict,
     details = _details(e, evaluation, labels)
     if details:
         appendix += [Heading("Actuators in the loop", 3), *details]
+    step_checks = _step_check_table(evaluation, labels)
+    if step_checks:
+        appendix += [Heading("Half-step check", 3), *step_checks]
     if appendix:  # a passive car has no certificate detail: no empty appendix
         doc.add(Heading("Appendix: certificate detail"), *appendix)
 
