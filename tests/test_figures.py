@@ -187,6 +187,27 @@ def test_many_law_signals_go_in_two_columns(drawn):
     assert len(fig.axes) == 8 and len({round(a.get_position().x0, 2) for a in fig.axes}) == 2
 
 
+def test_law_signals_lying_on_another_say_so_and_every_law_is_in_the_legend(drawn):
+    curves = {"c0": {"s (m/s)": np.sin(T), "θ (kg)": 300 + T},
+              "c1": {"s (m/s)": np.sin(T), "θ (kg)": 320 - T},
+              "c2": {"s (m/s)": np.sin(T), "θ (kg)": 300 + T},
+              "c3": {"e (m)": np.cos(T)}}  # drawn in a panel of its own only
+    figures.states(T, curves, LABELS, "Signals")
+    (fig,) = drawn
+    _check(fig)
+    texts = [t.get_text() for lg in _legends(fig) for t in lg.get_texts()]
+    assert texts == ["controller c0", "controller c1\n(lies on controller c0 in s (m/s))",
+                     "controller c2\n(lies on controller c0)", "controller c3"]
+
+
+def test_a_law_lying_on_another_in_many_panels_has_them_counted():
+    panels = [f"u{k} (m)" for k in range(4)]
+    curves = {"c0": {n: np.sin(T + k) for k, n in enumerate(panels)},
+              "c1": {n: np.sin(T + k) + (k == 3) for k, n in enumerate(panels)}}
+    assert figures._lying_on(curves, panels, LABELS) == {
+        "c1": "lies on controller c0 in 3 of its 4 panels"}
+
+
 def test_frequency_responses_group_variants(drawn):
     f = np.logspace(-1, 2, 200)
     sigma = {k: np.abs(np.sin(f + i)) + 1 for i, k in enumerate(

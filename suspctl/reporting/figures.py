@@ -425,21 +425,56 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
 
 def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict[str, str],
            title: str) -> bytes:
-    """Internal states of actuators over time (the capacitor voltage of Sect. 8.3): one
-    panel per state, one line per controller."""
+    """Internal states of actuators or laws over time (the capacitor voltage of Sect. 8.3,
+    sliding variables, estimates): one panel per state, one colour per controller, each
+    controller in the legend (whichever panels it is drawn in), and a curve that lies on
+    an earlier one (:mod:`~suspctl.reporting.coincidence`) said so there
+    (:func:`_lying_on`)."""
     names = list(dict.fromkeys(n for by_name in curves.values() for n in by_name))
     layout, split = _layout([[n] for n in names], ["states"])
+    notes = _lying_on(curves, names, labels)
     with plt.rc_context(_STYLE):
         fig, columns = _grid(layout, split)
+        handles = {}
         for ax, name in zip([ax for axes in columns for ax in axes], names):
             for i, (c, by_name) in enumerate(curves.items()):
                 if name in by_name:
-                    ax.plot(*_envelope(t, by_name[name]), color=f"C{i}", label=labels[c])
+                    line, = ax.plot(*_envelope(t, by_name[name]), color=f"C{i}")
+                    handles.setdefault(c, line)
             ax.set_ylabel(name)
         _title(fig, columns, split, title)
-        _legend_below(columns[0][-1], *columns[0][0].get_legend_handles_labels())
+        _legend_below(columns[0][-1], [handles[c] for c in curves if c in handles],
+                      [labels[c] + (f"\n({notes[c]})" if c in notes else "")
+                       for c in curves if c in handles])
         _align(fig, columns, split)
         return _png(fig, laid_out=True)
+
+
+NAMED_PANELS = 2
+"""The most panels a legend names where a law's curve lies on another's; beyond, it
+counts them (their y labels are whole sentences: "force error e1,2 = F2 − Fa2 (N)")."""
+
+
+def _lying_on(curves: dict[str, dict[str, np.ndarray]], names: list[str],
+              labels: dict[str, str]) -> dict[str, str]:
+    """Controller → "lies on B" for each whose curve coincides with an earlier
+    controller's in every panel it is drawn in; where only in some, "lies on B in x, y"
+    (at most NAMED_PANELS named), else "lies on B in 7 of its 12 panels"."""
+    where: dict[str, dict[str, list[str]]] = {}
+    for name in names:
+        drawn = {c: by_name[name] for c, by_name in curves.items() if name in by_name}
+        for c, ref in references(drawn).items():
+            where.setdefault(c, {}).setdefault(ref, []).append(name)
+    notes = {}
+    for c, refs in where.items():
+        own = [n for n in names if n in curves[c]]
+        notes[c] = "; ".join(
+            f"lies on {labels[ref]}" + ("" if len(panels) == len(own)
+                                        else " in " + ", ".join(panels)
+                                        if len(panels) <= NAMED_PANELS
+                                        else f" in {len(panels)} of its {len(own)} panels")
+            for ref, panels in refs.items())
+    return notes
 
 
 def unit_ratio(output_unit: str, input_unit: str) -> str:

@@ -204,7 +204,8 @@ def report(experiment, evaluation: Evaluation, runs: dict[str, dict[str, Run | N
             files[path] = figures.states(done[shown[0]][key].t, traced, labels,
                                          f"Signals of the control laws on input '{key}'")
             listed.append((path, f"Signals of the control laws on input '{key}' (sliding "
-                                 "variables, tracking errors, estimates), each law's own."))
+                                 "variables, tracking errors, estimates), each law's own; the "
+                                 "legend names a law whose curve lies on another's."))
     curves = evaluation.curves
     sigma = {k: v for k, v in curves.sigma_max.items() if k.split("@")[0] in drawn_ones}
     psd = {k: v for k, v in curves.psd.items() if k in drawn_ones}
