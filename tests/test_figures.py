@@ -56,7 +56,8 @@ def _inside(fig):
 
 
 def _labels_clear_ticks(fig):
-    """No y label covers a tick label of its axes."""
+    """No y label covers a tick label of its axes, or reaches above or below them (into
+    the labels of the panels above and below it, or the title)."""
     renderer = fig.canvas.get_renderer()
     for ax in fig.axes:
         if ax.get_ylabel():
@@ -64,6 +65,12 @@ def _labels_clear_ticks(fig):
             assert not any(label.overlaps(t.get_window_extent(renderer))
                            for t in ax.get_yticklabels() if t.get_text()), \
                 f"the y label {ax.get_ylabel()!r} covers a tick label"
+            box = ax.get_window_extent(renderer)
+            assert box.y0 - 1 <= label.y0 and label.y1 <= box.y1 + 1, \
+                f"the y label {ax.get_ylabel()!r} is longer than its axes are tall"
+            assert not any(label.overlaps(other.get_window_extent(renderer))
+                           for other in fig.axes if other is not ax), \
+                f"the y label {ax.get_ylabel()!r} covers another axes"
 
 
 def test_a_layout_that_changes_the_ticks_is_done_again():
@@ -198,6 +205,27 @@ def test_law_signals_lying_on_another_say_so_and_every_law_is_in_the_legend(draw
     texts = [t.get_text() for lg in _legends(fig) for t in lg.get_texts()]
     assert texts == ["controller c0", "controller c1\n(lies on controller c0 in s (m/s))",
                      "controller c2\n(lies on controller c0)", "controller c3"]
+
+
+def test_a_y_label_longer_than_its_panel_is_broken_into_lines(drawn):
+    curves = {"c0": {f"force error e1,{k} = F{k} − Fa{k} (N)": np.sin(T + k)
+                     for k in range(1, 13)}}
+    figures.states(T, curves, LABELS, "Signals")
+    (fig,) = drawn
+    assert all("\n" in ax.get_ylabel() for ax in fig.axes)  # and each fits: the fixture
+
+
+@pytest.mark.parametrize("panels", [6, 12])
+def test_a_broken_y_label_beside_narrow_ticks_stays_in_the_figure_and_off_other_axes(
+        drawn, panels):
+    """The column's y labels sit beyond its widest tick labels (1350.010): a label of two
+    lines beside narrow ones (5.0) needs more room than the layout gave it, on the
+    figure's left and, in two columns of panels, between them."""
+    signals = {f"estimate M̂{k} (kg)" if k % 2 else f"force error eF{k} = F{k} − F̄{k}d (N)":
+               1350 + 0.01 * np.sin(T) if k % 2 else 5 * np.sin(T + k) for k in range(panels)}
+    figures.states(T, {"c0": signals}, LABELS, "Signals")
+    (fig,) = drawn
+    assert fig.uncropped and any("\n" in ax.get_ylabel() for ax in fig.axes)
 
 
 def test_a_law_lying_on_another_in_many_panels_has_them_counted():

@@ -6,7 +6,9 @@ Every figure follows the same rules: one colour per controller (its vehicle vari
 shaded band around its nominal line, or a line style of its colour); at most
 MAX_PER_PANEL controllers in one axes, more drawn as small multiples; legends outside the
 axes; y limits from the record after its start-up when a start-up spike would flatten the
-rest (the spike's extreme is then written in the panel); a unit on every axis.
+rest (the spike's extreme is then written in the panel); a unit on every axis; tick
+labels that are the values themselves (no "+1.5e3" offset above the axis); a y label
+longer than its panel broken into lines.
 
 Each function returns PNG bytes; PNGs carry no date, so the same data give the same bytes.
 """
@@ -36,7 +38,8 @@ ticks.register()
 
 _STYLE = {"figure.dpi": 110, "figure.facecolor": "white", "savefig.facecolor": "white",
           "savefig.transparent": False, "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
-          "lines.linewidth": 1.2, "legend.fontsize": 8, "svg.hashsalt": "suspctl"}
+          "lines.linewidth": 1.2, "legend.fontsize": 8, "svg.hashsalt": "suspctl",
+          "axes.formatter.useoffset": False}
 
 
 def _png(fig, laid_out: bool = False) -> bytes:
@@ -172,17 +175,63 @@ LEGEND_GAP = 0.1
 
 
 def _tight_layout(fig) -> None:
-    """``fig.tight_layout()``, and once more where the layout changed the y ticks of an
-    axes so that their labels reach further left than before: an axes' height decides
-    its ticks (0.00, 0.05, 0.10 in a short panel; −0.025, 0.000, …, 0.100 once taller),
-    and tight_layout, which measures the axes as it finds them, would leave too little
-    room for the wider labels and the y label beyond them."""
+    """``fig.tight_layout()``, and once more where the layout made an axes shorter than
+    its y label (:func:`_fit_ylabels` then breaks it into lines, which need room), or
+    changed the y ticks of an axes so that their labels reach further left than before:
+    an axes' height decides its ticks (0.00, 0.05, 0.10 in a short panel; −0.025, 0.000,
+    …, 0.100 once taller), and tight_layout, which measures the axes as it finds them,
+    would leave too little room for the wider labels and the y label beyond them."""
     renderer = fig.canvas.get_renderer()
+    _fit_ylabels(fig, renderer)
     reach = [_tick_label_width(ax, renderer) for ax in fig.axes]
     fig.tight_layout()
-    if any(_tick_label_width(ax, renderer) > before + 0.5
-           for ax, before in zip(fig.axes, reach)):
+    if _fit_ylabels(fig, renderer) or any(_tick_label_width(ax, renderer) > before + 0.5
+                                         for ax, before in zip(fig.axes, reach)):
         fig.tight_layout()
+
+
+LABEL_ROOM = 0.95
+"""The share of its axes' height a y label may take on one line."""
+
+LABEL_MARGIN = 4.0
+"""The least room (pixels) left of the y labels of a figure's first column."""
+
+
+def _fit_ylabels(fig, renderer) -> bool:
+    """Each y label longer than LABEL_ROOM of its axes' height broken at its spaces
+    (:func:`_words`) into lines that fit ("force error e1,1 = F1 − Fa1 (N)" beside a
+    short panel): a longer one runs into the labels of the panels above and below and,
+    beside the top one, into the title. Whether it broke any label anew (the layout then
+    has to make room for its lines)."""
+    broke = False
+    for ax in fig.axes:
+        label = ax.yaxis.label
+        room = LABEL_ROOM * ax.get_window_extent(renderer).height
+        if not label.get_text() or label.get_window_extent(renderer).height <= room:
+            continue
+        lines = [""]
+        for word in _words(label.get_text().replace("\n", " ")):
+            label.set_text(f"{lines[-1]} {word}".lstrip())
+            if lines[-1] and label.get_window_extent(renderer).height > room:
+                lines.append(word)
+            else:
+                lines[-1] = label.get_text()
+        label.set_text("\n".join(lines))
+        broke = True
+    return broke
+
+
+def _words(text: str) -> list[str]:
+    """The pieces of a label between its spaces, a space inside parentheses kept: a unit
+    ("(1/(m, m/s))") is never broken."""
+    words, depth = [""], 0
+    for ch in text:
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if ch == " " and depth == 0:
+            words.append("")
+        else:
+            words[-1] += ch
+    return words
 
 
 def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
@@ -302,6 +351,33 @@ def _align(fig, columns: list, split: bool) -> None:
             inches = (widest + ax.yaxis.labelpad * fig.dpi / 72) / fig.dpi
             ax.yaxis.set_label_coords(0, 0.5, transform=ax.transAxes + ScaledTranslation(
                 -inches, 0, fig.dpi_scale_trans))
+    _make_room_for_labels(fig, columns, split, renderer)
+
+
+def _labels_reach(axes: list, renderer) -> float:
+    """The left edge (pixels) of the leftmost y label of ``axes``."""
+    return min((ax.yaxis.label.get_window_extent(renderer).x0 for ax in axes
+                if ax.get_ylabel()), default=np.inf)
+
+
+def _make_room_for_labels(fig, columns: list, split: bool, renderer) -> None:
+    """A y label of several lines (:func:`_fit_ylabels`) beside narrower tick labels than
+    its column's widest needs more room than the layout left it (which fitted each label
+    beside its own axes' tick labels): the left margin widens to keep the first column's
+    labels LABEL_MARGIN inside the figure, and the gap between a split figure's columns
+    to keep the second's that far from the first column (its corner legends included)."""
+    lack = LABEL_MARGIN - _labels_reach(columns[0], renderer)
+    if lack > 0:
+        fig.subplots_adjust(left=fig.subplotpars.left + lack / fig.bbox.width)
+    if not split:
+        return
+    first = max(ax.get_tightbbox(renderer).x1 for ax in columns[0])
+    lack = first + LABEL_MARGIN - _labels_reach(columns[1], renderer)
+    if lack > 0:
+        p = fig.subplotpars
+        room = (p.right - p.left) * fig.bbox.width
+        gap = p.wspace * room / (2 + p.wspace) + lack
+        fig.subplots_adjust(wspace=gap / ((room - gap) / 2))
 
 
 def _tick_label_width(ax, renderer) -> float:
@@ -535,7 +611,7 @@ def frequency_responses(f: np.ndarray, sigma: dict[str, np.ndarray], labels: dic
         grid[0, 1].set_title(f"{band[0]:g}–{band[1]:g} Hz")
         for a in grid[-1]:
             a.set_xlabel("frequency (Hz)")
-        fig.tight_layout()
+        _tight_layout(fig)
         return _png(fig, laid_out=True)
 
 
@@ -565,7 +641,7 @@ def psds(curves: dict, labels: dict[str, str], road: str, output_label: str,
             ax.set_ylabel(f"PSD of {output_label} ({unit})²/Hz")
         axes[0, 0].set_title(f"PSD of {output_label} on input '{road}'")
         axes[-1, 0].set_xlabel("frequency (Hz)")
-        fig.tight_layout()
+        _tight_layout(fig)
         return _png(fig, laid_out=True)
 
 
@@ -596,7 +672,7 @@ def weighted_psds(curves: dict, labels: dict[str, str], road: str, output_label:
         wk.set_ylabel("|Wk| (–)")
         wk.set_xlim(0.1, 50)
         wk.set_xlabel("frequency (Hz)")
-        fig.tight_layout()
+        _tight_layout(fig)
         return _png(fig, laid_out=True)
 
 
