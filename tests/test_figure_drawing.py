@@ -1,5 +1,6 @@
-"""How report figures are drawn: log axes labelled in plain text ("10⁻²", "2×10⁰"), not
-mathtext; long records through their envelope."""
+"""How report figures are drawn: log axes labelled in plain text ("10⁻²", "2×10⁻¹"), not
+mathtext, and by the numbers themselves where they span less than two decades (2, 6);
+long records through their envelope."""
 
 import numpy as np
 
@@ -7,16 +8,20 @@ from suspctl.reporting.figures import plt
 
 
 def test_log_axes_label_decades_and_subdecades_in_plain_text():
-    fig, (wide, narrow) = plt.subplots(1, 2)
+    fig, (wide, narrow, sub) = plt.subplots(1, 3, figsize=(15, 3))
     wide.loglog(np.geomspace(1e-2, 1e2, 50), np.geomspace(1, 10, 50))
     narrow.semilogx(np.geomspace(2, 8, 20), np.arange(20))
+    sub.semilogx(np.geomspace(0.15, 1e2, 20), np.arange(20))
+    sub.set_xlim(0.15, 0.9)
     fig.canvas.draw()
     majors = [t.get_text() for t in wide.get_xticklabels()]
     minors = [t.get_text() for t in narrow.get_xticklabels(minor=True) if t.get_text()]
+    tenths = [t.get_text() for t in sub.get_xticklabels(minor=True) if t.get_text()]
     plt.close(fig)
     assert {"10⁻²", "10⁻¹", "10⁰", "10¹", "10²"} <= set(majors)
-    assert "2×10⁰" in minors and "6×10⁰" in minors
-    assert not any("$" in label for label in majors + minors)
+    assert "2" in minors and "6" in minors
+    assert "0.2" in tenths and not any("×" in label for label in minors + tenths)
+    assert not any("$" in label for label in majors + minors + tenths)
 
 
 def test_a_long_record_is_drawn_through_its_envelope_with_exact_peaks():

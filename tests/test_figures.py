@@ -326,6 +326,9 @@ def test_search_map_labels_its_axes_with_units(drawn):
     heat, bar = fig.axes
     assert (heat.get_xlabel(), heat.get_ylabel()) == ("α (1/s)", "β2 (1/s)")
     assert bar.get_ylabel().startswith("γ (1/s)")
+    labels = [t.get_text() for t in bar.get_yticklabels() + bar.get_yticklabels(minor=True)
+              if t.get_text()]
+    assert labels and not any("$" in t for t in labels)  # plain text, not mathtext
 
 
 def test_a_quiet_tail_does_not_make_distinct_transients_coincide():

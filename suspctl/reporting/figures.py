@@ -777,6 +777,8 @@ def search_map(points: list[dict], keys: list[str], chosen: dict, title: str,
             ax.set_ylabel(axis_labels.get(ky, ky))
             ax.grid(False)
             if solved.size:
-                fig.colorbar(mesh, ax=ax, label=f"{gamma_label}, logarithmic colour scale")
+                bar = fig.colorbar(mesh, ax=ax, label=f"{gamma_label}, logarithmic colour scale")
+                if isinstance(mesh.norm, LogNorm):
+                    ticks.label_log_colorbar(bar)
         ax.set_title(title)
         return _png(fig)

@@ -9,9 +9,11 @@ two changes that leave the ticks drawn as they were and make them cheaper to dra
   label measured by its axis, as ``figures._align`` does, is then one that is drawn.)
 - Log axes label in plain text with superscript digits ("10⁻²", "2×10⁻¹"), not mathtext:
   each distinct mathtext label costs a parse of about 20 ms, and a report draws hundreds.
+  An axis spanning less than PLAIN_SPAN labels the numbers themselves (3, 4, 6, 10, 20).
 
 :func:`register` puts both scales in matplotlib's place for this process (the report
-stage's, which imports matplotlib for its figures alone).
+stage's, which imports matplotlib for its figures alone); a colour bar of a LogNorm
+takes its labels from :func:`label_log_colorbar`.
 """
 
 from __future__ import annotations
@@ -50,13 +52,22 @@ class _InViewLogLocator(_InView, LogLocator):
     """matplotlib's LogLocator, its ticks within the view."""
 
 
+PLAIN_SPAN = 100.0
+"""The largest ratio of a log axis' ends whose labels are plain numbers (3, 4, 6, 10, 20
+on a colour bar of γ from 2.3 to 28), not powers (3×10⁰, …, 2×10¹)."""
+
+
 class _PlainLogFormatter(LogFormatterSciNotation):
     """The labels of matplotlib's log axes ("10⁻²", "2×10⁻¹") in plain text with
-    superscript digits, not mathtext."""
+    superscript digits, not mathtext; on an axis spanning less than PLAIN_SPAN, the
+    numbers themselves."""
 
     def __call__(self, x, pos=None):
         if not super().__call__(x, pos):  # the ticks the formatter leaves unlabelled
             return ""
+        lo, hi = sorted(abs(v) for v in self.axis.get_view_interval()) if self.axis else (0, 0)
+        if lo > 0 and hi / lo < PLAIN_SPAN:
+            return f"{x:g}"
         fx = np.log(abs(x)) / np.log(self._base)
         exponent = int(np.floor(fx + 1e-10))
         coeff = round(self._base ** (fx - exponent), 10)
@@ -93,6 +104,13 @@ class _LogScale(LogScale):
         axis.set_minor_locator(_InViewLogLocator(self.base, self.subs))
         axis.set_minor_formatter(_PlainLogFormatter(self.base,
                                                     labelOnlyBase=self.subs is not None))
+
+
+def label_log_colorbar(colorbar) -> None:
+    """A colour bar of a LogNorm labelled as the log axes are (:class:`_PlainLogFormatter`):
+    matplotlib gives it the norm's own LogScale, not the registered one."""
+    colorbar.formatter = _PlainLogFormatter(10)
+    colorbar.minorformatter = _PlainLogFormatter(10, labelOnlyBase=False)
 
 
 def register() -> None:
