@@ -1,6 +1,6 @@
 """An experiment's report says things for people: no empty appendix heading when no design
-has certificate detail, design statuses in words, no heading repeated as its table's
-caption. The figures are drawn as one pixel (quick_figures.py): no test here reads them."""
+has certificate detail, design statuses and signals in words, no heading repeated as its
+table's caption. The figures are drawn as one pixel (quick_figures.py): no test here reads them."""
 
 from __future__ import annotations
 
@@ -20,6 +20,9 @@ def test_no_empty_appendix_and_statuses_in_words(small_file):
     designs = html.split("<caption>Designs</caption>")[1].split("</table>")[0]
     gains = html.split("<caption>Gains</caption>")[1].split("</table>")[0]
     assert "gain K" not in designs and "[10098, 49655, -1896, 909]" in gains
+    # the constrained signals by kind and symbol, not by their keys
+    ratios = html.split("Constraint ratios seen in simulation")[1].split("</table>")[0]
+    assert "tire deflection, " in ratios and "tire_deflection" not in ratios
 
 
 def test_an_lmi_design_has_its_appendix(small_file, small_data, write_experiment):

@@ -27,6 +27,6 @@ def test_the_report_gives_each_runs_check_in_one_table_with_the_signals_label_an
     evaluation = SimpleNamespace(signals=signals, runs=runs, controllers={})
     experiment = SimpleNamespace(controllers={})
     [table] = _step_check_table(evaluation, {"passive": "Passive"})
-    assert table.rows == [["Passive", "bump", "Ftrl", "0.001948"]]
+    assert table.rows == [["Passive", "bump", "tire load, Ftrl", "0.001948"]]
     assert "(%)" in table.header[-1]
     assert _details(experiment, evaluation, {"passive": "Passive"}) == []  # no actuator

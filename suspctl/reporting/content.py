@@ -95,7 +95,7 @@ def _details(experiment, evaluation, labels: dict[str, str]) -> list[Table]:
 def _step_check_table(evaluation, labels: dict[str, str]) -> list[Table]:
     """The half-step check (simulation.step_check) of every run that had one, one row a
     run: the signal whose RMS moved most when dt was halved, and by how much (per cent)."""
-    rows = [[labels[name], key, evaluation.signals[run["step_check"]["signal"]].label,
+    rows = [[labels[name], key, _signal_words(evaluation.signals[run["step_check"]["signal"]]),
              fmt(100 * run["step_check"]["change"])]
             for name, by_key in evaluation.runs.items() for key, run in by_key.items()
             if "step_check" in run]
@@ -104,6 +104,11 @@ def _step_check_table(evaluation, labels: dict[str, str]) -> list[Table]:
     return [Table(["controller", "input", "signal whose RMS moved most",
                    "its change when dt is halved (%)"], rows,
                   "Half-step check: each run simulated again with half the step")]
+
+
+def _signal_words(signal) -> str:
+    """A signal for a table: its kind in words and its symbol, "tire load, kt3(y3−yo3)"."""
+    return f"{signal.kind.replace('_', ' ')}, {signal.label}"
 
 
 def _spread(s: dict) -> str:
@@ -298,8 +303,9 @@ def experiment_document(experiment, evaluation, metrics: dict,
     gains = _gain_rows(evaluation, labels)
     if gains:
         doc.add(Table(["controller", "gain K (u = Kx, first row) or law"], gains, "Gains"))
-    doc.add(Table(["controller", "signal", "max peak ratio over inputs"],
-                  [[labels[n], s, fmt(r)] for n, c in evaluation.controllers.items()
+    doc.add(Table(["controller", "signal", "max peak ratio over inputs (–)"],
+                  [[labels[n], _signal_words(evaluation.signals[s]), fmt(r)]
+                   for n, c in evaluation.controllers.items()
                    for s, r in (c.certificate.simulated_peak_ratios or {}).items()],
                   "Constraint ratios seen in simulation (below 1: constraint met)"))
 
