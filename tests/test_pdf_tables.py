@@ -1,9 +1,15 @@
 """PDF tables: a long identifier breaks after its separators (those of a path first),
-never inside a name part, and every line it is broken into fits its column."""
+never inside a name part, and every line it is broken into fits its column; a cell that
+fits one line is drawn as plain text, with the pixels of a paragraph."""
 
 from __future__ import annotations
 
+import shutil
+import subprocess
+
+import numpy as np
 import pytest
+from PIL import Image
 from reportlab.pdfbase import pdfmetrics
 
 from suspctl.reporting import document as d
@@ -80,3 +86,27 @@ def test_identifiers_claim_only_their_widest_part_so_numbers_and_words_stay_whol
     assert "<br/>" not in pdf._fitted("guaranteed", widths[3] - pdf._PADDING, font + "-Bold")
     assert "<br/>" not in pdf._fitted("-3.7788e+05,", widths[4] - pdf._PADDING, font)
     assert pdf._fitted("-885.34", 5.0, font) == "-885.34"  # no break after a sign
+
+
+def test_a_cell_that_fits_one_line_is_plain_text_else_a_paragraph(font):
+    style = pdf.getSampleStyleSheet()["BodyText"]
+    assert pdf._cell("[ 0.  -67.47   67.47 ]", 200.0, font, style) == "[ 0. -67.47 67.47 ]"
+    assert isinstance(pdf._cell(PATH, 60.0, font, style), pdf.Paragraph)
+    assert isinstance(pdf._cell(d.Styled("yes", "#1a7f37"), 200.0, font, style), pdf.Paragraph)
+
+
+@pytest.mark.skipif(shutil.which("pdftoppm") is None, reason="needs poppler's pdftoppm")
+def test_plain_text_cells_draw_the_pixels_of_paragraph_cells(tmp_path, monkeypatch):
+    doc = d.Document("cells")
+    doc.add(d.Table(["controller", "LMI block", "λmax (–)"],
+                    [["Load-dependent", "|z2,1| ≤ 1,  vertex pair 1–1", "-1.57e-05"],
+                     ["Constant gain", PATH, "0.5"]], "a caption"))
+    pages = {}
+    for kind in ("plain", "paragraph"):
+        (tmp_path / f"{kind}.pdf").write_bytes(pdf.render_pdf(doc, {}))
+        subprocess.run(["pdftoppm", "-r", "150", "-png", "-singlefile",
+                        str(tmp_path / f"{kind}.pdf"), str(tmp_path / kind)], check=True)
+        pages[kind] = np.asarray(Image.open(tmp_path / f"{kind}.png").convert("L"))
+        monkeypatch.setattr(pdf, "_cell", lambda cell, room, font, style: pdf.Paragraph(
+            pdf._markup(cell, room, font), style))
+    assert np.array_equal(pages["plain"], pages["paragraph"])

@@ -112,6 +112,18 @@ def _markup(cell, room: float, font: str) -> str:
     return text
 
 
+def _cell(cell, room: float, font: str, style):
+    """A table cell: plain text where it fits ``room`` pt on one line, its white space
+    collapsed as a paragraph's is (reportlab draws it in the table's font, the same
+    pixels, without laying out a paragraph: half the time of a report's PDF), else a
+    paragraph of :func:`_markup`."""
+    if type(cell) is str:
+        text = " ".join(cell.split())
+        if pdfmetrics.stringWidth(text, font, _CELL_SIZE) <= room + _SPARE:
+            return text
+    return Paragraph(_markup(cell, room, font), style)
+
+
 def _widths(table: d.Table, font: str, width: float) -> list[float]:
     """Column widths from the content: each column's natural width (its longest line) if
     they all fit; else every column gets at least its longest word (or its natural width,
@@ -264,15 +276,16 @@ def render_pdf(doc: d.Document, folder: dict[str, bytes]) -> bytes:
                 widths = _room_for_caption(widths, pdfmetrics.stringWidth(
                     b.caption, font, caption.fontSize) + _PADDING, width)
             rooms = [w - _PADDING for w in widths]
-            data += [[Paragraph(_markup(h, r, font + "-Bold"), head)
-                      for h, r in zip(b.header, rooms)]]
-            data += [[Paragraph(_markup(c, r, font), cell) for c, r in zip(row, rooms)]
-                     for row in b.rows]
+            data += [[_cell(h, r, font + "-Bold", head) for h, r in zip(b.header, rooms)]]
+            data += [[_cell(c, r, font, cell) for c, r in zip(row, rooms)] for row in b.rows]
             style = TableStyle([("SPAN", (0, 0), (-1, 0)), ("LEFTPADDING", (0, 0), (0, 0), 0)]
                                * top
                                + [("GRID", (0, top), (-1, -1), 0.3, colors.grey),
                                   ("BACKGROUND", (0, top), (-1, top), colors.whitesmoke),
-                                  ("VALIGN", (0, 0), (-1, -1), "TOP")])
+                                  ("VALIGN", (0, 0), (-1, -1), "TOP"),
+                                  ("FONT", (0, top), (-1, -1), font, _CELL_SIZE, cell.leading),
+                                  ("FONT", (0, top), (-1, top), font + "-Bold", _CELL_SIZE,
+                                   cell.leading)])
             t, start = (Table(rows, colWidths=widths, repeatRows=top + 1, hAlign="LEFT")
                         for rows in (data, data[:top + 1 + LEAD_ROWS]))
             t.setStyle(style)
