@@ -9,6 +9,8 @@ from __future__ import annotations
 import re
 from typing import Any
 
+import numpy as np
+
 from pydantic import BaseModel
 
 _UNIT = re.compile(r"\(([^()]{1,14})\)")
@@ -18,8 +20,10 @@ _SYMBOLS = {"m", "s", "N", "Hz", "rad", "kg", "J", "W", "V", "A", "Ω", "F", "g"
 
 
 def fmt(x, digits: int = 4) -> str:
-    """A value for a table: numbers to ``digits`` significant digits, lists in brackets,
-    None as a dash, booleans as yes/no."""
+    """A value for a table: numbers to ``digits`` significant digits, lists (and numpy
+    arrays) in brackets, None as a dash, booleans as yes/no."""
+    if isinstance(x, (np.ndarray, np.generic)):
+        x = x.tolist()
     if x is None:
         return "—"
     if isinstance(x, bool):
