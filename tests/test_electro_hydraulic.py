@@ -228,3 +228,22 @@ def test_a_fast_compensated_loop_responds_as_the_ideal_actuator():
                                rtol=1e-4)
     lagged = slow.loop_response(model.plant, law, "body_acc", f)
     assert np.max(np.abs(lagged - ideal) / np.abs(ideal)) > 1e-3
+
+
+def test_a_valve_opening_is_not_compared_with_the_force_it_makes():
+    """The actuator account (time limited, peak commanded and applied force, N) is kept
+    for a force command only: a valve opening (m) differs from the force at every step."""
+    from suspctl.artifacts.run import Run
+    from suspctl.stages.evaluate import _run_metrics
+    from suspctl.vehicles.signals import Kind, Signal
+
+    t = np.arange(3.0) * 1e-3
+    run = Run(t=t, road_z=t[None], road_zdot=t[None], engine="rk4", state=t[None],
+              signals={"force": np.ones(3)}, applied=np.ones((1, 3)),
+              commanded=np.full((1, 3), 1e-5))
+    meta = {"force": Signal("force", "u", "N", Kind.FORCE)}
+    valve = _run_metrics(run, [spec(command="valve_opening")], meta, None, 1e-3, {})
+    force = _run_metrics(run, [spec(command="force", force_loop="compensated",
+                                    force_loop_bandwidth=10.0)], meta, None, 1e-3, {})
+    assert "actuator" not in valve
+    assert force["actuator"]["peak_commanded"] == 1e-5 and force["actuator"]["time_limited"] > 0

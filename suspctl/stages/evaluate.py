@@ -191,7 +191,7 @@ def _run_metrics(run: Run, chain: list, meta: dict, limits, dt: float,
             out.setdefault("windows", {})[name] = window
     if run.step_check:
         out["step_check"] = dict(run.step_check)
-    if chain and run.commanded is not None:
+    if chain and run.commanded is not None and chain[0].takes_force:
         out["actuator"] = actuator_use(run.commanded, run.applied, dt)
     for a in chain:
         if isinstance(a, RunAccount):

@@ -20,8 +20,9 @@ def run_metrics(signals: dict[str, np.ndarray], meta: dict[str, Signal], dt: flo
 
 
 def actuator_use(commanded: np.ndarray, applied: np.ndarray, dt: float) -> dict:
-    """The time the applied force differs from the command (saturated, faulty, limited by
-    a circuit) and the peaks of both (N)."""
+    """The time the applied force differs from the commanded force (saturated, faulty,
+    limited by a circuit) and the peaks of both (N). For an actuator commanded by a force
+    only: a valve opening (m) and the force it makes do not compare."""
     cmd, app = np.atleast_2d(commanded), np.atleast_2d(applied)
     differs = np.any(np.abs(cmd - app) > 1e-9 * (1 + np.abs(cmd)), axis=0)
     return {"time_limited": float(np.sum(differs[:-1]) * dt),
