@@ -541,16 +541,19 @@ def _lying_on(curves: dict[str, dict[str, np.ndarray]], names: list[str],
         drawn = {c: by_name[name] for c, by_name in curves.items() if name in by_name}
         for c, ref in references(drawn).items():
             where.setdefault(c, {}).setdefault(ref, []).append(name)
-    notes = {}
-    for c, refs in where.items():
-        own = [n for n in names if n in curves[c]]
-        notes[c] = "; ".join(
-            f"lies on {labels[ref]}" + ("" if len(panels) == len(own)
-                                        else " in " + ", ".join(panels)
-                                        if len(panels) <= NAMED_PANELS
-                                        else f" in {len(panels)} of its {len(own)} panels")
-            for ref, panels in refs.items())
-    return notes
+    return {c: "; ".join(f"lies on {labels[ref]}{_where(panels, len(curves[c]))}"
+                         for ref, panels in refs.items())
+            for c, refs in where.items()}
+
+
+def _where(panels: list[str], own: int) -> str:
+    """Where a curve lies on another, of the ``own`` panels it is drawn in: nothing to
+    add in all of them, else the panels named or counted (:data:`NAMED_PANELS`)."""
+    if len(panels) == own:
+        return ""
+    if len(panels) <= NAMED_PANELS:
+        return " in " + ", ".join(panels)
+    return f" in {len(panels)} of its {own} panels"
 
 
 def unit_ratio(output_unit: str, input_unit: str) -> str:
