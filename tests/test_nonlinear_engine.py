@@ -102,7 +102,9 @@ def test_agrees_with_exact_discretisation_on_a_bump():
     assert peak_error(run.x, z) < 1e-10
     body_acc = (cl.C["body_acc"] @ z + cl.F["body_acc"] @ w)[0]
     assert peak_error(run.signals["body_acc"], body_acc) < 1e-9
-    np.testing.assert_allclose(run.applied, K @ run.x, rtol=1e-12)
+    # u = K x to rounding: relative to the terms' magnitude |K| |x|, since near a zero
+    # crossing of u the sum cancels and its rounding depends on the order of summation.
+    assert np.all(np.abs(run.applied - K @ run.x) <= 1e-12 * (np.abs(K) @ np.abs(run.x)))
 
 
 def test_agrees_with_solve_ivp_on_a_bump():
