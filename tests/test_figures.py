@@ -93,6 +93,50 @@ def test_a_layout_that_changes_the_ticks_is_done_again():
     assert panels(figures._tight_layout) >= 0
 
 
+def test_pinned_labels_and_freed_spines_draw_what_matplotlib_would():
+    """The layout pins each axis label where matplotlib would place it and measures spines
+    without their ticks where those add nothing: the same pixels as tight_layout leaving
+    both to matplotlib, on stacked panels (the upper ones' x axes without tick labels,
+    their ticks below the spine), a log axis with labelled minor ticks and a twin axis
+    whose y label is on the right."""
+    def drawn(lay_out):
+        with plt.rc_context(figures._STYLE):
+            fig, grid = plt.subplots(3, 1, sharex=True, figsize=(6, 6))
+            grid[0].plot([0, 5], [0.012, 0.085])  # within a decade: minor ticks labelled
+            grid[0].set_yscale("log")
+            grid[0].set_ylabel("PSD (m²/Hz)")
+            grid[1].plot([0, 5], [-0.1003, 0.0257])
+            grid[1].set_ylabel("zc (m)")
+            twin = grid[1].twinx()
+            twin.plot([0, 5], [3e3, -2e3], color="C1")
+            twin.set_ylabel("u (N)")
+            grid[2].plot([0, 5], [12.0, -7.5])
+            grid[2].set_xlabel("time (s)")
+            lay_out(fig)
+            fig.canvas.draw()
+            pixels = np.asarray(fig.canvas.buffer_rgba()).copy()
+        plt.close(fig)
+        return pixels
+
+    passes = []
+
+    def own(fig):
+        layout = fig.tight_layout
+        fig.tight_layout = lambda: passes.append(layout())
+        figures._tight_layout(fig)
+        assert not any(axis.label.get_text() and axis._autolabelpos
+                       for ax in fig.axes for axis in (ax.xaxis, ax.yaxis)
+                       if axis.get_label_position() in ("left", "bottom")), "a label unpinned"
+
+    def matplotlibs(fig):
+        for _ in passes:
+            fig.tight_layout()
+
+    ours = drawn(own)
+    assert len(passes) == 2  # the first pass changes the ticks, as in the reports
+    np.testing.assert_array_equal(ours, drawn(matplotlibs))
+
+
 def _legends(fig):
     return [a.get_legend() for a in fig.axes if a.get_legend()] + list(fig.legends)
 

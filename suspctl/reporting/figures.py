@@ -174,20 +174,91 @@ LEGEND_GAP = 0.1
 :func:`_png` leaves."""
 
 
-def _tight_layout(fig) -> None:
+def _tight_layout(fig) -> dict:
     """``fig.tight_layout()``, and once more where the layout made an axes shorter than
     its y label (:func:`_fit_ylabels` then breaks it into lines, which need room), or
     changed the y ticks of an axes so that their labels reach further left than before:
     an axes' height decides its ticks (0.00, 0.05, 0.10 in a short panel; −0.025, 0.000,
     …, 0.100 once taller), and tight_layout, which measures the axes as it finds them,
-    would leave too little room for the wider labels and the y label beyond them."""
+    would leave too little room for the wider labels and the y label beyond them. The axis
+    labels are pinned where matplotlib would put them before each pass and after the last
+    (:func:`_pin_labels`), whose last measure of each axes' y tick labels it returns."""
     renderer = fig.canvas.get_renderer()
+    _free_spines(fig)
     _fit_ylabels(fig, renderer)
-    reach = [_tick_label_width(ax, renderer) for ax in fig.axes]
+    reach = _pin_labels(fig, renderer)
     fig.tight_layout()
-    if _fit_ylabels(fig, renderer) or any(_tick_label_width(ax, renderer) > before + 0.5
-                                         for ax, before in zip(fig.axes, reach)):
+    broke = _fit_ylabels(fig, renderer)
+    after = _pin_labels(fig, renderer)
+    if broke or any(after[ax] > reach[ax] + 0.5 for ax in fig.axes):
         fig.tight_layout()
+        after = _pin_labels(fig, renderer)
+    return after
+
+
+def _free_spines(fig) -> None:
+    """Each axes' spines measured without laying out their axis's ticks where the ticks
+    add nothing: matplotlib measures a spine with the ticks beside it, laying them out
+    each time, for every tight bounding box. The top and right spines beside no ticks
+    are untied from their axis; the left and bottom spines beside tick labels, which
+    reach beyond the ticks, are left out of the layout (measured by the tick labels)."""
+    for ax in fig.axes:
+        for axis, near, far in ((ax.xaxis, "bottom", "top"), (ax.yaxis, "left", "right")):
+            first = [ticks(1)[0] for ticks in (axis.get_major_ticks, axis.get_minor_ticks)]
+            # ticks share their first one's properties
+            if far in ax.spines and not any(t.tick2line.get_visible() for t in first):
+                ax.spines[far].register_axis(None)
+            if near in ax.spines and first[0].label1.get_visible():
+                ax.spines[near].set_in_layout(False)
+
+
+def _pin_labels(fig, renderer) -> dict:
+    """Each axes' x and y label fixed where matplotlib puts it, labelpad beyond the tick
+    labels it draws (:func:`_reach`), and each empty label anywhere; the reach of every
+    axes' y tick labels. matplotlib otherwise places a label anew at every layout pass and
+    draw, and each placing lays out its axis's ticks twice more (for the spine's extent
+    and for the tick labels'): the figures of two reports spent a third of their time
+    laying out ticks, and two thirds of those layouts placed labels. A label with no tick labels beside it (placed
+    beside the spine and its ticks) or on the far side is left to matplotlib."""
+    reaches = {}
+    for ax in fig.axes:
+        reaches[ax] = _reach(ax, renderer, "y")
+        for name, reach in (("x", _reach(ax, renderer, "x") if ax.get_xlabel() else 0.0),
+                            ("y", reaches[ax])):
+            axis = getattr(ax, f"{name}axis")
+            if not axis.label.get_text():
+                axis.set_label_coords(0.5, 0.5)
+            elif reach > 0 and axis.get_label_position() in ("left", "bottom"):
+                _pin_label(axis, reach)
+    return reaches
+
+
+def _pin_label(axis, reach: float) -> None:
+    """``axis``'s label (left of the y axis, below the x axis) at ``reach`` pixels from
+    the axes and labelpad beyond, fixed there relative to the axes."""
+    fig = axis.axes.figure
+    inches = (reach + axis.labelpad * fig.dpi / 72) / fig.dpi
+    if axis.axis_name == "y":
+        axis.set_label_coords(0, 0.5, transform=axis.axes.transAxes + ScaledTranslation(
+            -inches, 0, fig.dpi_scale_trans))
+    else:
+        axis.set_label_coords(0.5, 0, transform=axis.axes.transAxes + ScaledTranslation(
+            0, -inches, fig.dpi_scale_trans))
+
+
+def _reach(ax, renderer, name: str) -> float:
+    """How far (pixels) the tick labels beside the y axis (left of the axes) or the x axis
+    (below) reach beyond the axes, as matplotlib measures them to place the axis label
+    (a log axis's minor ones too); 0 without any. Every tick located is one drawn
+    (:mod:`~suspctl.reporting.ticks`)."""
+    axis = getattr(ax, f"{name}axis")
+    labels = axis.get_majorticklabels()
+    if axis.get_scale() == "log":
+        labels += axis.get_minorticklabels()
+    edges = [(box.x0 if name == "y" else box.y0) for box in
+             (t.get_window_extent(renderer) for t in labels if t.get_visible() and t.get_text())]
+    box = ax.get_window_extent(renderer)
+    return max((box.x0 if name == "y" else box.y0) - min(edges), 0.0) if edges else 0.0
 
 
 LABEL_ROOM = 0.95
@@ -234,17 +305,17 @@ def _words(text: str) -> list[str]:
     return words
 
 
-def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
+def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> dict:
     """The legend under the figure's axes, outside every one, in up to ``columns``
     columns, fewer where their labels would be wider than the figure (which widens
     only for a single label wider than itself); tight_layout fits the axes, then the
-    figure grows by the legend's height under them, so it needs no cropping."""
+    figure grows by the legend's height under them, so it needs no cropping. The reach
+    of each axes' y tick labels (:func:`_tight_layout`), which the growth keeps."""
     fig = ax.figure
     if handles is None:
         handles, labels = ax.get_legend_handles_labels()
     if not handles:
-        _tight_layout(fig)
-        return
+        return _tight_layout(fig)
     renderer = fig.canvas.get_renderer()
     width, height = fig.get_size_inches()
     for ncol in range(min(columns, len(handles)), 0, -1):
@@ -255,7 +326,7 @@ def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
             break
         legend.remove()
     fig.set_size_inches(max(width, box.width / fig.dpi + 2 * LEGEND_GAP), height)
-    _tight_layout(fig)
+    reach = _tight_layout(fig)
     # The legend's height added under the axes, which keep their sizes and gaps: one
     # layout pass, where tight_layout(rect=...) takes two.
     below = box.height / fig.dpi + LEGEND_GAP
@@ -264,6 +335,7 @@ def _legend_below(ax, handles=None, labels=None, columns: int = 3) -> None:
     fig.subplots_adjust(bottom=(params.bottom * height + below) / (height + below),
                         top=(params.top * height + below) / (height + below))
     legend.set_bbox_to_anchor((0.5, LEGEND_GAP / (height + below)), fig.transFigure)
+    return reach
 
 
 def _group(run: dict[str, np.ndarray], names: list[str], meta: dict[str, Signal],
@@ -336,21 +408,19 @@ def _title(fig, columns: list, split: bool, title: str) -> None:
         columns[0][0].set_title(title)
 
 
-def _align(fig, columns: list, split: bool) -> None:
+def _align(fig, columns: list, split: bool, reach: dict) -> None:
     """Each column's y labels one distance left of its axes, beyond the widest tick labels
-    of the column: what ``fig.align_ylabels`` does, but measured once here instead of at
+    of the column: what ``fig.align_ylabels`` does, but measured once instead of at
     every layout pass and draw, where it lays out the ticks of every sibling axes. Called
-    once the figure is laid out (:func:`_tight_layout`), when the axes have their final
-    sizes and so their final ticks; the layout, fitting each y label where matplotlib
-    puts it, beyond its own axes' tick labels, has left the room the column's widest
-    needs."""
+    once the figure is laid out, with the ``reach`` of each axes' y tick labels that the
+    layout measured last (:func:`_tight_layout`), when the axes have their final sizes
+    and so their final ticks; the layout, fitting each y label where matplotlib puts it,
+    beyond its own axes' tick labels, has left the room the column's widest needs."""
     renderer = fig.canvas.get_renderer()
     for axes in (columns if split else columns[:1]):
-        widest = max(_tick_label_width(ax, renderer) for ax in axes)
+        widest = max(reach[ax] for ax in axes)
         for ax in axes:
-            inches = (widest + ax.yaxis.labelpad * fig.dpi / 72) / fig.dpi
-            ax.yaxis.set_label_coords(0, 0.5, transform=ax.transAxes + ScaledTranslation(
-                -inches, 0, fig.dpi_scale_trans))
+            _pin_label(ax.yaxis, widest)
     _make_room_for_labels(fig, columns, split, renderer)
 
 
@@ -378,13 +448,6 @@ def _make_room_for_labels(fig, columns: list, split: bool, renderer) -> None:
         room = (p.right - p.left) * fig.bbox.width
         gap = p.wspace * room / (2 + p.wspace) + lack
         fig.subplots_adjust(wspace=gap / ((room - gap) / 2))
-
-
-def _tick_label_width(ax, renderer) -> float:
-    """How far (pixels) the y tick labels reach left of the axes."""
-    left = [t.get_window_extent(renderer).x0 for t in ax.yaxis.get_ticklabels()
-            if t.get_visible() and t.get_text()]
-    return max(ax.get_window_extent(renderer).x0 - min(left), 0.0) if left else 0.0
 
 
 def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
@@ -421,8 +484,8 @@ def time_responses(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
                                   fontsize=8)
         if len(layout) == 1 or split:
             _title(fig, columns, split, title)
-        _legend_below(columns[0][-1], list(handles.values()), [labels[c] for c in handles])
-        _align(fig, columns, split)
+        reach = _legend_below(columns[0][-1], list(handles.values()), [labels[c] for c in handles])
+        _align(fig, columns, split, reach)
         return _png(fig, laid_out=True)
 
 
@@ -493,9 +556,9 @@ def differences(t: np.ndarray, runs: dict[str, dict[str, np.ndarray]],
             if len(names) > 1:
                 _corner_legend(ax, [meta[n].label for n in names])
         _title(fig, columns, split, title)
-        _legend_below(columns[0][-1], list(handles.values()),
-                      [f"{labels[c]} − {labels[ref]}" for c, ref in handles], columns=1)
-        _align(fig, columns, split)
+        reach = _legend_below(columns[0][-1], list(handles.values()),
+                              [f"{labels[c]} − {labels[ref]}" for c, ref in handles], columns=1)
+        _align(fig, columns, split, reach)
         return _png(fig, laid_out=True)
 
 
@@ -519,10 +582,10 @@ def states(t: np.ndarray, curves: dict[str, dict[str, np.ndarray]], labels: dict
                     handles.setdefault(c, line)
             ax.set_ylabel(name)
         _title(fig, columns, split, title)
-        _legend_below(columns[0][-1], [handles[c] for c in curves if c in handles],
-                      [labels[c] + (f"\n({notes[c]})" if c in notes else "")
-                       for c in curves if c in handles])
-        _align(fig, columns, split)
+        reach = _legend_below(columns[0][-1], [handles[c] for c in curves if c in handles],
+                              [labels[c] + (f"\n({notes[c]})" if c in notes else "")
+                               for c in curves if c in handles])
+        _align(fig, columns, split, reach)
         return _png(fig, laid_out=True)
 
 
