@@ -31,7 +31,7 @@ def test_exact_discretisation_agrees_with_solve_ivp(K):
     plant = _car().linear_plant(Limits())
     cl = close_loop(plant, LinearController.static(K))
     dt = 1e-4
-    t = time_grid(2.0, dt)
+    t = time_grid(1.0, dt)  # the bump (0.4 s) and the response's largest swings after it
     bump = _bump()
     w = bump.profile(t, np.zeros(1)).zdot[:1]
     z = simulate(cl.A, cl.Bw, w, dt)
@@ -39,7 +39,7 @@ def test_exact_discretisation_agrees_with_solve_ivp(K):
     def rhs(tt, x):
         return cl.A @ x + cl.Bw[:, 0] * bump.profile(np.array([tt]), np.zeros(1)).zdot[0, 0]
 
-    ref = solve_ivp(rhs, (0, 2), np.zeros(4), t_eval=t, rtol=1e-11, atol=1e-13, max_step=dt)
+    ref = solve_ivp(rhs, (0, 1), np.zeros(4), t_eval=t, rtol=1e-11, atol=1e-13, max_step=dt)
     assert np.max(np.abs(z - ref.y)) < 1e-6 * np.max(np.abs(ref.y))
 
 
