@@ -218,8 +218,9 @@ def _pin_labels(fig, renderer) -> dict:
     axes' y tick labels. matplotlib otherwise places a label anew at every layout pass and
     draw, and each placing lays out its axis's ticks twice more (for the spine's extent
     and for the tick labels'): the figures of two reports spent a third of their time
-    laying out ticks, and two thirds of those layouts placed labels. A label with no tick labels beside it (placed
-    beside the spine and its ticks) or on the far side is left to matplotlib."""
+    laying out ticks, and two thirds of those layouts placed labels. A label with no tick
+    labels beside it (placed beside the spine and its ticks) or on the far side is left
+    to matplotlib."""
     reaches = {}
     for ax in fig.axes:
         reaches[ax] = _reach(ax, renderer, "y")

@@ -6,7 +6,7 @@ two changes that leave the ticks drawn as they were and make them cheaper to dra
   and matplotlib builds a tick (three lines and two texts) for every one of them, then
   draws only those within the view: a quarter to a third of the positions located for a
   report's figures, where building ticks took about a sixth of drawing them. (A tick
-  label measured by its axis, as ``figures._align`` does, is then one that is drawn.)
+  label measured by its axis, as ``figures._reach`` does, is then one that is drawn.)
 - Log axes label in plain text with superscript digits ("10⁻²", "2×10⁻¹"), not mathtext:
   each distinct mathtext label costs a parse of about 20 ms, and a report draws hundreds.
   An axis spanning less than PLAIN_SPAN labels the numbers themselves (3, 4, 6, 10, 20).
