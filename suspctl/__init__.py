@@ -9,15 +9,18 @@ The stages are plain functions; each takes an experiment file path (or a loaded
     folder = report(exp, out="reports/heavier")
 
 The names are resolved on first use (PEP 562), so ``import suspctl`` imports nothing heavy;
-it sets the linear algebra's thread pools to one thread unless the environment says
-otherwise (:mod:`suspctl.threads`).
+it sets the linear algebra's thread pools to one thread (:mod:`suspctl.threads`) and its
+kernels to AVX2's on every x86-64 CPU that has it (:mod:`suspctl.simd`), unless the
+environment says otherwise.
 """
 
 from importlib import import_module
 
+from suspctl.simd import avx2_kernels_by_default
 from suspctl.threads import one_thread_by_default
 
 one_thread_by_default()  # before anything loads numpy
+avx2_kernels_by_default()
 
 _API = {
     "Experiment": "suspctl.config.schema",

@@ -18,7 +18,7 @@ PACKAGE = REPO / "suspctl"
 
 LAYERS = [
     {"errors", "tree", "section", "limits", "serial", "fingerprint", "registry", "artifacts",
-     "cache", "kernels", "conic", "threads"},
+     "cache", "kernels", "conic", "threads", "simd"},
     {"roads"},
     {"vehicles"},
     {"controllers"},

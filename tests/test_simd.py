@@ -1,0 +1,52 @@
+"""Importing suspctl sets OpenBLAS's kernels and numpy's loops to AVX2's on an x86-64 CPU
+that has AVX2 and FMA, before numpy loads, unless the environment already says otherwise."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import REPO
+from suspctl.simd import NUMPY, OPENBLAS, has_avx2_and_fma
+
+NAMES = (OPENBLAS[0], NUMPY[0])
+SHOW = ("import sys, suspctl, os; print(repr([os.environ.get(v) for v in sys.argv[1:]])); "
+        "from numpy._core._multiarray_umath import __cpu_features__ as f; "
+        "print(f['X86_V3'], f['X86_V4'])")
+
+
+def _after_import(**preset: str) -> list[str]:
+    env = {k: v for k, v in os.environ.items() if k not in NAMES}
+    env.update(preset, PYTHONPATH=str(REPO))
+    return subprocess.run([sys.executable, "-c", SHOW, *NAMES], env=env, check=True,
+                          capture_output=True, text=True).stdout.splitlines()
+
+
+def test_the_flags_line_decides():
+    zen = "processor\t: 0\nflags\t\t: fpu sse2 avx fma avx2 bmi2\n"
+    assert has_avx2_and_fma(zen.splitlines())
+    assert not has_avx2_and_fma("flags\t: fpu sse2 avx avx2\n".splitlines())  # no FMA
+    assert not has_avx2_and_fma("flags\t: fpu sse2 avx fma\n".splitlines())  # no AVX2
+    assert not has_avx2_and_fma("flags\t: fpu avx2x fmax\n".splitlines())  # words, not parts
+    assert not has_avx2_and_fma(["processor\t: 0"])  # no flags line (not an x86 CPU)
+
+
+def _cpu_has_them() -> bool:
+    try:
+        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as f:
+            return (sys.platform == "linux" and os.uname().machine == "x86_64"
+                    and has_avx2_and_fma(f))
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not _cpu_has_them(), reason="not a Linux x86-64 CPU with AVX2 and FMA")
+def test_avx2_kernels_unless_the_environment_says_otherwise():
+    names, numpy_features = _after_import()
+    assert names == repr([OPENBLAS[1], NUMPY[1]])
+    assert numpy_features == "True False"  # X86_V3 dispatched, X86_V4 (AVX-512) not
+    names, _ = _after_import(OPENBLAS_CORETYPE="Sandybridge")
+    assert names == repr(["Sandybridge", NUMPY[1]])
