@@ -147,8 +147,8 @@ def test_metrics_json_contract(small_file):
     _run("run", str(small_file))
     m = json.loads(Path("reports/small/metrics.json").read_text())
     assert m["experiment"] == "small"
-    assert {"suspctl_version", "code_fingerprint", "packages", "experiment_hash",
-            "date"} <= set(m["provenance"])
+    assert {"suspctl_version", "code_fingerprint", "packages", "cpu", "kernels",
+            "experiment_hash", "date"} <= set(m["provenance"])
     active = m["controllers"]["active"]
     assert active["type"] == "given_gain" and active["status"] == "given"
     cert = active["certificate"]

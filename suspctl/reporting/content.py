@@ -15,6 +15,7 @@ from suspctl.reporting.folders import override_text
 from suspctl.reporting.lmi_blocks import block_name
 from suspctl.reporting.measures import common_measures
 from suspctl.reporting.order import in_order
+from suspctl.reporting.provenance import LABELS
 from suspctl.reporting.quantities import quantity_text, quantity_unit
 from suspctl.reporting.settings import fmt, percent, result_rows, section_rows
 from suspctl.reporting.verdicts import COLOURS, counts, counts_text, verdict
@@ -324,7 +325,8 @@ def experiment_document(experiment, evaluation, metrics: dict,
 
     doc.add(Heading("Provenance"))
     prov = metrics["provenance"]
-    doc.add(Table(["item", "value"], [[k, fmt(v)] for k, v in prov.items() if k != "packages"]
+    doc.add(Table(["item", "value"], [[LABELS.get(k, k), fmt(v)] for k, v in prov.items()
+                                      if k != "packages"]
                   + [[f"{k} version", v] for k, v in prov["packages"].items()]))
     times = [[labels[n], f"{c.lmi.solve_time:.3g}"] for n, c in evaluation.controllers.items()
              if c.lmi is not None]
