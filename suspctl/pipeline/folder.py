@@ -16,7 +16,6 @@ alone: its remaining computations are dropped and the others go on.
 from __future__ import annotations
 
 import concurrent.futures as cf
-import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path

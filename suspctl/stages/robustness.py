@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from suspctl.actuators.capabilities import HeldInput, LoopResponse
+from suspctl.actuators.capabilities import LoopResponse
 from suspctl.artifacts.design import Design
 from suspctl.artifacts.study import SampleBatch
 from suspctl.controllers.closed_loop import close_loop
