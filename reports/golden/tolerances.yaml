@@ -12,8 +12,8 @@
 # Norms, poles and simulated responses are deterministic to rounding on one machine; across
 # BLAS builds and CPUs they move at the 1e-9 level, so 1e-6 leaves room without hiding a
 # change of model or algorithm. The LMI designs, and all that follows from them, move more
-# with the CPU: these tolerances hold on the kind of CPU the goldens were made on (README,
-# "Reports").
+# with the linear algebra's kernels: these tolerances hold for the kernels suspctl sets on
+# x86-64 CPUs with AVX2 (suspctl/simd.py; README, "Reports"), which made the goldens.
 "*": {rtol: 1.0e-6, atol: 1.0e-9}
 # Welch/FFT-based and ISO-weighted measures sum many terms: allow 1e-5.
 "*.iso2631_*": {rtol: 1.0e-5, atol: 1.0e-9}
