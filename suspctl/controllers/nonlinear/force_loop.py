@@ -97,5 +97,5 @@ class ForceLoop:
         for i, name in enumerate(FORCES):
             out[f"e1_{name[6:]}"] = (f"force error e1,{i + 1} = F{i + 1} − Fa{i + 1} (N)", e1[i])
         for i, name in enumerate(FORCES):
-            out[f"valve_{name[6:]}"] = (f"valve opening u{i + 1} = x_v{i + 1} (m)", u[i])
+            out[f"valve_{name[6:]}"] = (f"valve opening u{i + 1} = xv{i + 1} (m)", u[i])
         return out
