@@ -40,6 +40,14 @@ def test_reference_reaches_zero_at_Tr_with_zero_velocity(x0, v0, Tr):
         assert ref(s * Tr)[0][0] == pytest.approx(x0 * (1 - s) ** 3 * (1 + 3 * s))
 
 
+def test_the_reference_over_a_record_is_the_reference_at_each_time():
+    """QuarticReference.over, one call for a run's samples (the law signals' tracking
+    errors), gives x_r at each time to the last bit, before, at and after Tr."""
+    ref = QuarticReference([0.03, -0.02], [0.0, 0.1], 1.0)
+    t = np.arange(2401) * 5e-4  # 0 … 1.2 s
+    np.testing.assert_array_equal(ref.over(t), np.column_stack([ref(tk)[0] for tk in t]))
+
+
 def test_exact_estimates_make_the_body_follow_the_reference(write_experiment):
     """θ̂ = θ: the acceleration is the reference's own, whatever the road does."""
     data = experiment(2.0, ("abs_tr1",))

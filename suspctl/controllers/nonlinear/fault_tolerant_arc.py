@@ -197,9 +197,8 @@ class FaultTolerantArc(RuntimeLaw):
 
     def traces(self, t, xi, x, signals) -> dict:
         """The tracking errors e1 = zc − rz, e3 = φ − rφ and the estimates."""
-        r = np.array([self.reference(tk)[0] for tk in t]).T
-        e = self.body.position(x) - r
-        est = np.array([self.sets.estimate(xi[:, k]) for k in range(t.size)]).T
+        e = self.body.position(x) - self.reference.over(t)
+        est = self.sets.estimate(xi.T).T
         return {"e1": ("tracking error e1 = zc − rz (m)", e[0]),
                 "e3": ("tracking error e3 = φ − rφ (rad)", e[1]),
                 "mass_estimate": ("estimate M̂ (kg)", est[0]),

@@ -22,9 +22,10 @@ from suspctl.kernels import jitable
 
 @jitable
 def quartic(start, start_rate, settling_time, t):
-    """(x_r, ẋ_r, ẍ_r) at t for x0, v0 per axis and Tr."""
+    """(x_r, ẋ_r, ẍ_r) at t for x0, v0 per axis and Tr; from Python also at a column of
+    times (one row a time, one column an axis)."""
     T = settling_time
-    s = min(t / T, 1.0)
+    s = np.minimum(t / T, 1.0)
     c = 3 * start + start_rate * T
     q, w = start + c * s, 1.0 - s
     return w**3 * q, (-3 * w**2 * q + w**3 * c) / T, (6 * w * q - 6 * w**2 * c) / T**2
@@ -46,6 +47,11 @@ class QuarticReference:
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(x_r, ẋ_r, ẍ_r) at t."""
         return quartic(self.start, self.start_rate, self.settling_time, t)
+
+    def over(self, t: np.ndarray) -> np.ndarray:
+        """x_r at each of the times t (s), one row an axis."""
+        column = np.asarray(t, dtype=float)[:, None]
+        return quartic(self.start, self.start_rate, self.settling_time, column)[0].T
 
     @property
     def parameters(self) -> np.ndarray:
