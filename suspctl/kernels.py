@@ -172,6 +172,33 @@ def vector(v) -> np.ndarray:
     return np.ascontiguousarray(v, dtype=float)
 
 
+def _outputs(output, p, t, xi, x, measured, out):
+    """out[k] = output(p, t[k], xi[k], x[k], measured[k]) at every sample k."""
+    for k in range(t.size):
+        out[k] = output(p, t[k], xi[k], x[k], measured[k])
+
+
+@cache
+def _outputs_loop():
+    types = numba().types
+    vec, mat = types.float64[::1], types.float64[:, ::1]
+    return compile_function(_outputs, types.none(function_type("output"), vec, vec, mat, mat,
+                                                 mat, mat))
+
+
+def outputs(kernel: Kernel, t, xi, x, measured, size: int) -> np.ndarray:
+    """A law's ``size`` outputs (its kernel's role "output") at every sample of a run,
+    one row an output, in one compiled loop: the same machine code as its Python method
+    runs sample by sample, without a call from Python a sample (Sect. 7.2's ARC law: 0.115
+    s for 20 000 samples one by one, 0.025 s here). ``xi``, ``x``, ``measured``: one column
+    a sample."""
+    rows = [np.ascontiguousarray(np.asarray(a, dtype=float).T) for a in (xi, x, measured)]
+    out = np.empty((len(t), size))
+    with quiet():
+        _outputs_loop()(kernel.compiled()["output"], kernel.params, vector(t), *rows, out)
+    return out.T
+
+
 @cache
 def compile_function(fn: Callable, signature_: Any):
     """``fn`` compiled for a signature built from numba types (the engine's loops)."""

@@ -16,6 +16,7 @@ from suspctl.actuators.hydraulic import ElectroHydraulic
 from suspctl.controllers.law import build
 from suspctl.controllers.nonlinear.valve import valve_opening
 from suspctl.evaluation.pooled import pooled
+from suspctl.kernels import outputs
 from suspctl.limits import Limits
 from suspctl.roads.white_samples import WhiteSamplesSpec
 from suspctl.stages.synthesize import synthesize
@@ -230,6 +231,23 @@ def test_the_valve_inverts_the_orifice_with_and_against_the_load(law_with):
         np.testing.assert_allclose(flow, ALPHA * eta, rtol=1e-10)
         signs.append(np.sign(eta) * np.sign(F))
     assert np.all(np.ptp(signs, axis=0) == 2)  # each valve both with and against its load
+
+
+@pytest.mark.parametrize("kind", ["arc", "backstepping"])
+def test_the_openings_of_a_run_are_its_laws_sample_by_sample_to_the_last_bit(kind, law_with):
+    """The law signals' valve openings, computed in one compiled loop over a run's samples
+    (suspctl.kernels.outputs), are the law's output at each sample."""
+    samples = [hand_built(20 + k) for k in range(6)]
+    law = law_with(kind, samples[0][3], samples[0][4], **(
+        {"initial_estimate": 1.5e12} if kind == "arc" else {}))
+    t = np.linspace(0.0, 0.5, len(samples))
+    x = np.column_stack([s[0] for s in samples])
+    F = np.column_stack([s[1] for s in samples])
+    xi = np.vstack([law.initial_state()] * len(samples)).T
+    xi[:, 1::2] *= 1.3  # estimates that move (ARC's θ̂1; the backstepping law has none)
+    one_by_one = np.column_stack([law.output(t[k], xi[:, k], x[:, k], F[:, k])
+                                  for k in range(t.size)])
+    np.testing.assert_array_equal(outputs(law.kernel(), t, xi, x, F, 4), one_by_one)
 
 
 def test_the_valve_floors_a_vanishing_pressure_drop():

@@ -87,12 +87,12 @@ class ForceLoop:
                               + [np.ravel(m) for m in (self.H, self.A, self.B, self.C2)]
                               ).astype(float)
 
-    def traces(self, x: np.ndarray, signals: dict, opening: Callable) -> dict:
-        """e1 and the valve openings u_i over a run; ``opening(k, F)`` is the law's command
-        at sample k for the delivered forces F."""
+    def traces(self, x: np.ndarray, signals: dict, openings: Callable) -> dict:
+        """e1 and the valve openings u_i over a run; ``openings(F)`` are the law's commands
+        at every sample for the delivered forces F (one column a sample)."""
         F = np.vstack([signals[name] for name in FORCES])
         e1 = F - self.H @ x
-        u = np.column_stack([opening(k, F[:, k]) for k in range(F.shape[1])])
+        u = openings(F)
         out = {}
         for i, name in enumerate(FORCES):
             out[f"e1_{name[6:]}"] = (f"force error e1,{i + 1} = F{i + 1} − Fa{i + 1} (N)", e1[i])
