@@ -38,16 +38,20 @@ def has_avx2_and_fma(cpuinfo) -> bool:
     return False
 
 
+def supported() -> bool:
+    """Whether this is a Linux x86-64 CPU whose /proc/cpuinfo lists AVX2 and FMA."""
+    if sys.platform != "linux" or os.uname().machine != "x86_64":
+        return False
+    try:
+        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as cpuinfo:
+            return has_avx2_and_fma(cpuinfo)
+    except OSError:
+        return False
+
+
 def avx2_kernels_by_default() -> None:
     """OPENBLAS and NUMPY set where the environment does not set them, on a Linux x86-64
     CPU with AVX2 and FMA; elsewhere nothing."""
-    if sys.platform != "linux" or os.uname().machine != "x86_64":
-        return
-    try:
-        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as cpuinfo:
-            supported = has_avx2_and_fma(cpuinfo)
-    except OSError:
-        return
-    if supported:
+    if supported():
         for name, value in (OPENBLAS, NUMPY):
             os.environ.setdefault(name, value)

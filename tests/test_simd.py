@@ -10,7 +10,7 @@ import sys
 import pytest
 
 from conftest import REPO
-from suspctl.simd import NUMPY, OPENBLAS, has_avx2_and_fma
+from suspctl.simd import NUMPY, OPENBLAS, has_avx2_and_fma, supported
 
 NAMES = (OPENBLAS[0], NUMPY[0])
 SHOW = ("import sys, suspctl, os; print(repr([os.environ.get(v) for v in sys.argv[1:]])); "
@@ -50,16 +50,7 @@ def test_the_flags_line_decides():
     assert not has_avx2_and_fma(["processor\t: 0"])  # no flags line (not an x86 CPU)
 
 
-def _cpu_has_them() -> bool:
-    try:
-        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as f:
-            return (sys.platform == "linux" and os.uname().machine == "x86_64"
-                    and has_avx2_and_fma(f))
-    except OSError:
-        return False
-
-
-@pytest.mark.skipif(not _cpu_has_them(), reason="not a Linux x86-64 CPU with AVX2 and FMA")
+@pytest.mark.skipif(not supported(), reason="not a Linux x86-64 CPU with AVX2 and FMA")
 def test_avx2_kernels_unless_the_environment_says_otherwise():
     names, numpy_features = _after_import()
     assert names == repr([OPENBLAS[1], NUMPY[1]])
@@ -68,7 +59,7 @@ def test_avx2_kernels_unless_the_environment_says_otherwise():
     assert names == repr(["Sandybridge", NUMPY[1]])
 
 
-@pytest.mark.skipif(not _cpu_has_them(), reason="not a Linux x86-64 CPU with AVX2 and FMA")
+@pytest.mark.skipif(not supported(), reason="not a Linux x86-64 CPU with AVX2 and FMA")
 def test_every_openblas_loaded_runs_the_haswell_kernels():
     """What OpenBLAS itself says, not the variable: numpy's and SciPy's (under Clarabel's
     LAPACK calls) run Haswell's kernels, and the reading follows the variable."""

@@ -42,7 +42,7 @@ from suspctl.controllers.law import RuntimeLaw
 from suspctl.controllers.nonlinear.force_loop import (ForceLoop, force_error, loop_matrices,
                                                       loop_opening, nominal_rate)
 from suspctl.controllers.nonlinear.projection import Projection, estimate, rate
-from suspctl.kernels import Kernel, compiled, dot, jitable, outputs, vector
+from suspctl.kernels import Kernel, compiled, dot, jitable, vector
 
 # The kernels' parameters: [Ctp, k, ε1, h, r, θ1m, θ1M, κ, n_u, n, 2B_pᵀP (n_u × n,
 # row-major), the loop (force_loop.py)].
@@ -156,7 +156,6 @@ class ArcHinf(RuntimeLaw):
 
     def traces(self, t, xi, x, signals) -> dict:
         """The force errors e1 = F − H x, the valve openings and θ̂1."""
-        out = self.loop.traces(x, signals,
-                               lambda F: outputs(self.kernel(), t, xi, x, F, len(F)))
+        out = self.loop.traces(self.kernel(), t, xi, x, signals)
         out["theta1_estimate"] = ("estimate θ̂1 (N/m⁵)", self.projection.estimate(xi[:1])[0])
         return out

@@ -26,7 +26,7 @@ import numpy as np
 from suspctl.controllers.law import StaticLaw, no_rate
 from suspctl.controllers.nonlinear.force_loop import (ForceLoop, force_error, loop_opening,
                                                       nominal_rate)
-from suspctl.kernels import Kernel, compiled, dot, jitable, outputs, vector
+from suspctl.kernels import Kernel, compiled, dot, jitable, vector
 
 # The kernels' parameters: [μ, β = α Ctp, n_u, n, α A² C2 + H (n_u × n), MᵀM + Π (n_u × n_u),
 # row-major, the loop (force_loop.py)].
@@ -110,5 +110,4 @@ class BacksteppingHinf(StaticLaw):
 
     def traces(self, t, xi, x, signals) -> dict:
         """The force errors e1 = F − H x and the valve openings."""
-        return self.loop.traces(x, signals,
-                                lambda F: outputs(self.kernel(), t, xi, x, F, len(F)))
+        return self.loop.traces(self.kernel(), t, xi, x, signals)

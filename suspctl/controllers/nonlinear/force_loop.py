@@ -10,14 +10,13 @@ the loop through the array :attr:`ForceLoop.parameters` (the functions below).""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
 
 from suspctl.controllers.nonlinear.valve import valve_opening
-from suspctl.kernels import dot, jitable
+from suspctl.kernels import Kernel, dot, jitable, outputs
 
 FORCES = ("force_fl", "force_fr", "force_rl", "force_rr")
 """The full car's actuator force signals, in the order of F."""
@@ -87,12 +86,13 @@ class ForceLoop:
                               + [np.ravel(m) for m in (self.H, self.A, self.B, self.C2)]
                               ).astype(float)
 
-    def traces(self, x: np.ndarray, signals: dict, openings: Callable) -> dict:
-        """e1 and the valve openings u_i over a run; ``openings(F)`` are the law's commands
-        at every sample for the delivered forces F (one column a sample)."""
+    def traces(self, law: Kernel, t: np.ndarray, xi: np.ndarray, x: np.ndarray,
+               signals: dict) -> dict:
+        """e1 and the valve openings u_i over a run: the ``law``'s output at every sample
+        for the forces delivered (:func:`~suspctl.kernels.outputs`)."""
         F = np.vstack([signals[name] for name in FORCES])
         e1 = F - self.H @ x
-        u = openings(F)
+        u = outputs(law, t, xi, x, F, len(FORCES))
         out = {}
         for i, name in enumerate(FORCES):
             out[f"e1_{name[6:]}"] = (f"force error e1,{i + 1} = F{i + 1} − Fa{i + 1} (N)", e1[i])
